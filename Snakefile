@@ -1,0 +1,25 @@
+# fowtwin: digital-twin workflow for the IEA-15-240-RWT on VolturnUS-S with re-tuned hull TMDs.
+# Table of contents only: config validation, the stage rule files in DAG order, rule all.
+from pathlib import Path
+
+from snakemake.utils import min_version
+
+from fowtwin.config import validate_config
+
+min_version("9.0")
+
+
+configfile: Path(workflow.basedir) / "config" / "config.yaml"
+
+
+validate_config(config, schema_path=Path(workflow.basedir) / "config" / "schema.yaml")
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/waves.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        rules.waves.input,

@@ -1,0 +1,206 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: fowtwin configuration
+description: >
+  The study configuration. Units are given in brackets in each description. Unknown keys are
+  rejected at every level (additionalProperties false). Defaults are filled in by validation.
+type: object
+additionalProperties: false
+required: [sea_states, tests]
+
+$defs:
+  seconds_positive:
+    type: number
+    exclusiveMinimum: 0
+  sea_state:
+    type: object
+    description: a JONSWAP sea-state block (Table 1)
+    additionalProperties: false
+    required: [Hs, Tp, gamma, f_low, f_high]
+    properties:
+      Hs:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 30
+        description: significant wave height [m], > 0
+      Tp:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 40
+        description: peak period [s], > 0
+      gamma:
+        type: number
+        minimum: 1
+        maximum: 10
+        description: JONSWAP peak-enhancement factor [-], 1 (Pierson-Moskowitz) to 10
+      f_low:
+        type: number
+        exclusiveMinimum: 0
+        description: lower cut-off frequency [Hz], > 0 and < f_high
+      f_high:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 5
+        description: upper cut-off frequency [Hz], > f_low and below the Nyquist frequency
+      c_cal:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: basin amplitude calibration coefficient [-] (Table 1)
+  test:
+    type: object
+    description: a sea-state-varying test train
+    additionalProperties: false
+    required: [sequence, block_s]
+    properties:
+      sequence:
+        type: array
+        minItems: 1
+        items: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+        description: names of the sea-state blocks in order (each a key of sea_states)
+      block_s:
+        description: block length [s], one number for all blocks or one per block
+        oneOf:
+          - {type: number, exclusiveMinimum: 0}
+          - {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+      ramp_s:
+        type: number
+        minimum: 0
+        default: 30
+        description: h, length of the linear N1/N2 ramp between blocks [s]
+      seed:
+        type: integer
+        minimum: 0
+        default: 0
+        description: wave seed of the test's blocks [-]
+
+properties:
+  study:
+    type: string
+    pattern: "^[A-Za-z0-9][A-Za-z0-9_.-]*$"
+    default: fowtwin
+    description: short study name (letters, digits, . _ -), used in archive names
+
+  waves:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: wave synthesis and spectral estimation settings
+    properties:
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+        description: sample step of wave trains [s], (0, 1]
+      n_components:
+        type: integer
+        minimum: 10
+        maximum: 20000
+        default: 500
+        description: d, number of random component frequencies between the cut-offs (eq. 1) [-]
+      alpha:
+        type: number
+        exclusiveMinimum: 0
+        default: 320.0
+        description: JONSWAP alpha of eq. 1 before the spectrum is scaled to the target Hs [-]
+      cutoff:
+        enum: [table, rule]
+        default: table
+        description: cut-off frequencies from Table 1 ('table') or from the relative-peak rule ('rule')
+      cutoff_fraction:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.001
+        description: relative-peak rule, keep frequencies where S(f) > fraction * max S [-]
+      apply_c_cal:
+        type: boolean
+        default: false
+        description: multiply the synthesised amplitudes by c_cal (the basin paddle command)
+      seeds:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+        default: [1, 2, 3, 4, 5]
+        description: seeds of the sea-state block trains [-]
+      durations:
+        type: object
+        additionalProperties: false
+        default: {1h: 3600, 3h: 10800}
+        description: lengths of the sea-state block trains [s]; 3h is the reference of eq. 2
+        required: [1h, 3h]
+        properties:
+          1h: {type: number, exclusiveMinimum: 0, description: 'short train length [s]'}
+          3h: {type: number, exclusiveMinimum: 0, description: 'reference train length [s]'}
+      spectrum_df:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.01
+        default: 0.0005
+        description: frequency step of the tabulated spectra [Hz]
+      welch_segment_s:
+        type: number
+        minimum: 10
+        default: 600
+        description: Welch segment length for spectral estimates of records [s]
+      convergence_step_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 300
+        description: step of the leading-record lengths t of e(t), eq. 2 [s]
+
+  sea_states:
+    type: object
+    minProperties: 1
+    description: sea-state building blocks (Table 1), keyed by name (SS1, SS2, ...)
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/sea_state"}
+
+  tests:
+    type: object
+    minProperties: 1
+    description: sea-state-varying test trains, keyed by name (gradual, storm, ...)
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/test"}
+
+  engine:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: simulation engine selection and engine-specific settings (DESIGN section 3)
+    properties:
+      name:
+        enum: [surrogate, openfast, auto]
+        default: surrogate
+        description: >
+          engine of every simulation: the built-in 'surrogate', the user's 'openfast'
+          executable, or 'auto' (OpenFAST when an executable is found, else the surrogate)
+      deck_dir:
+        type: [string, "null"]
+        default: null
+        description: base OpenFAST deck folder; null = the IEA-15-240-RWT-UMaineSemi deck of rosco
+      surrogate:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: settings of the built-in surrogate engine
+        properties: {}
+      openfast:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: settings of the OpenFAST engine
+        properties: {}
+
+  tmd:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: the three vertical hull TMDs
+    properties:
+      mass:
+        type: number
+        exclusiveMinimum: 0
+        default: 686000.0
+        description: m, mass of each TMD [kg] (eq. 8)

@@ -1,0 +1,245 @@
+"""Configuration validation: the JSON schema first, then the checks a schema cannot express.
+
+:func:`validate_config` is called by the ``Snakefile`` before any rule is defined, so a bad
+config stops the workflow before a single job runs. Every message names the config key, the
+bad value and what is allowed. Schema ``default:`` values are filled in, so the rest of the
+workflow can rely on every key being present.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+import jsonschema
+import yaml
+
+from fowtwin.errors import ConfigError
+
+__all__ = ["CHECKS", "load_config", "validate_config"]
+
+#: The schema shipped with the workflow (``config/schema.yaml`` at the repository root).
+DEFAULT_SCHEMA = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
+
+
+def _extend_with_default(validator_class):
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, schema):
+        if isinstance(instance, dict):
+            for prop, sub in properties.items():
+                if isinstance(sub, dict) and "default" in sub and prop not in instance:
+                    instance[prop] = _copy(sub["default"])
+        yield from validate_properties(validator, properties, instance, schema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+def _copy(value):
+    return yaml.safe_load(yaml.safe_dump(value))
+
+
+_Validator = _extend_with_default(jsonschema.Draft202012Validator)
+
+
+def _key(path):
+    return ".".join(str(p) for p in path) or "<top level>"
+
+
+def _allowed(error):
+    s = error.schema if isinstance(error.schema, dict) else {}
+    v = error.validator
+    if v == "additionalProperties":
+        keys = sorted(s.get("properties", {}))
+        return f"allowed keys: {', '.join(keys) if keys else 'none'}"
+    if v in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "enum", "type",
+             "minItems", "maxItems", "pattern", "required", "uniqueItems", "minProperties"):
+        desc = s.get("description")
+        return f"{v} {error.validator_value!r}" + (f" ({desc})" if desc else "")
+    return s.get("description", "")
+
+
+def _unexpected_key(error):
+    if error.validator != "additionalProperties" or not isinstance(error.instance, dict):
+        return None
+    allowed = set(error.schema.get("properties", {}))
+    extra = sorted(set(error.instance) - allowed)
+    return extra[0] if extra else None
+
+
+def _schema_errors(config, schema):
+    messages = []
+    for err in sorted(_Validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
+        path = list(err.absolute_path)
+        extra = _unexpected_key(err)
+        if extra is not None:
+            path = [*path, extra]
+            msg = f"config key '{_key(path)}': unknown key ({_allowed(err)})"
+        else:
+            msg = (
+                f"config key '{_key(path)}': bad value {err.instance!r}: {err.message}; "
+                f"allowed: {_allowed(err)}"
+            )
+        messages.append(msg)
+    return messages
+
+
+# --- checks beyond the schema -----------------------------------------------------------------
+
+
+def _check_sea_states(config):
+    for name, ss in config.get("sea_states", {}).items():
+        if ss["f_low"] >= ss["f_high"]:
+            yield (
+                f"config key 'sea_states.{name}.f_low': bad value {ss['f_low']!r}: must be "
+                f"below sea_states.{name}.f_high = {ss['f_high']!r} [Hz]"
+            )
+        fp = 1.0 / ss["Tp"]
+        if not ss["f_low"] < fp < ss["f_high"]:
+            yield (
+                f"config key 'sea_states.{name}.Tp': bad value {ss['Tp']!r}: the peak frequency "
+                f"1/Tp = {fp:.4g} Hz must lie between f_low and f_high "
+                f"({ss['f_low']}..{ss['f_high']} Hz)"
+            )
+
+
+def _divides(length, dt):
+    n = length / dt
+    return math.isclose(n, round(n), rel_tol=0, abs_tol=1e-6)
+
+
+def _check_waves(config):
+    waves = config.get("waves", {})
+    dt = waves.get("dt")
+    if dt is None:
+        return
+    for label, length in waves.get("durations", {}).items():
+        if not _divides(length, dt):
+            yield (
+                f"config key 'waves.durations.{label}': bad value {length!r}: must be a whole "
+                f"multiple of waves.dt = {dt} s"
+            )
+    if "3h" in waves.get("durations", {}) and waves["durations"]["3h"] < max(
+        waves["durations"].values()
+    ):
+        yield "config key 'waves.durations.3h': must be the longest duration (the reference)"
+
+
+def _check_tests(config):
+    names = set(config.get("sea_states", {}))
+    dt = config.get("waves", {}).get("dt")
+    for test, spec in config.get("tests", {}).items():
+        seq = spec["sequence"]
+        for i, ss in enumerate(seq):
+            if ss not in names:
+                yield (
+                    f"config key 'tests.{test}.sequence.{i}': bad value {ss!r}: not a defined "
+                    f"sea state; defined: {sorted(names)}"
+                )
+        if len(set(seq)) != len(seq):
+            yield (
+                f"config key 'tests.{test}.sequence': bad value {seq!r}: a sea state may appear "
+                "only once per test"
+            )
+        blocks = spec["block_s"]
+        if isinstance(blocks, list) and len(blocks) != len(seq):
+            yield (
+                f"config key 'tests.{test}.block_s': bad value {blocks!r}: needs one length per "
+                f"sea state of the sequence ({len(seq)}), or a single number"
+            )
+            continue
+        lengths = blocks if isinstance(blocks, list) else [blocks] * len(seq)
+        if spec["ramp_s"] >= min(lengths):
+            yield (
+                f"config key 'tests.{test}.ramp_s': bad value {spec['ramp_s']!r}: must be "
+                f"shorter than the shortest block ({min(lengths)} s)"
+            )
+        if dt is not None:
+            for i, length in enumerate(lengths):
+                if not _divides(length, dt):
+                    yield (
+                        f"config key 'tests.{test}.block_s' (block {i}): bad value {length!r}: "
+                        f"must be a whole multiple of waves.dt = {dt} s"
+                    )
+            if not _divides(spec["ramp_s"], dt):
+                yield (
+                    f"config key 'tests.{test}.ramp_s': bad value {spec['ramp_s']!r}: must be a "
+                    f"whole multiple of waves.dt = {dt} s"
+                )
+
+
+#: Cross-field checks run after the schema, in order; each yields error messages. A stage
+#: that adds config keys with relations between them appends its check here.
+CHECKS: list[Callable[[Mapping], object]] = [_check_sea_states, _check_waves, _check_tests]
+
+
+def validate_config(config, schema_path=None):
+    """Validate a config in place against the schema and the cross-field checks.
+
+    Missing keys that have a schema ``default`` are filled in.
+
+    Parameters
+    ----------
+    config : dict
+        The merged workflow config (modified in place).
+    schema_path : str or path-like, optional
+        JSON schema in YAML; defaults to ``config/schema.yaml`` of this repository.
+
+    Returns
+    -------
+    dict
+        The same config object.
+
+    Raises
+    ------
+    ConfigError
+        Listing every problem found, each naming the key, the value and what is allowed.
+    """
+    schema_path = Path(schema_path or DEFAULT_SCHEMA)
+    schema = yaml.safe_load(schema_path.read_text(encoding="utf-8"))
+    messages = _schema_errors(config, schema)
+    if not messages:  # cross-field checks assume the schema's shapes
+        for check in CHECKS:
+            messages.extend(check(config))
+    if messages:
+        raise ConfigError(
+            f"invalid configuration ({len(messages)} problem(s)):\n  - " + "\n  - ".join(messages)
+        )
+    return config
+
+
+def load_config(*paths, schema_path=None):
+    """Load YAML config files (later ones deep-merged over earlier ones) and validate them.
+
+    This reproduces how Snakemake merges ``configfile:`` and ``--configfile``.
+
+    Parameters
+    ----------
+    *paths : str or path-like
+        Config files.
+    schema_path : str or path-like, optional
+        Schema to validate against.
+
+    Returns
+    -------
+    dict
+        The validated config, defaults filled in.
+    """
+    config = {}
+    for p in paths:
+        try:
+            data = yaml.safe_load(Path(p).read_text(encoding="utf-8")) or {}
+        except yaml.YAMLError as err:
+            raise ConfigError(f"{p}: not valid YAML: {err}") from err
+        _deep_update(config, data)
+    return validate_config(config, schema_path)
+
+
+def _deep_update(base, new):
+    for k, v in new.items():
+        if isinstance(v, dict) and isinstance(base.get(k), dict):
+            _deep_update(base[k], v)
+        else:
+            base[k] = v
+    return base

@@ -1,0 +1,92 @@
+"""Locate and check the OpenFAST base deck (the IEA-15-240-RWT-UMaineSemi deck of ``rosco``)."""
+
+from __future__ import annotations
+
+import importlib.metadata
+from pathlib import Path
+
+from fowtwin.errors import DeckError
+
+__all__ = ["ROSCO_DECK", "base_deck_dir", "deck_file", "rosco_discon_library"]
+
+#: Path of the base deck inside the ``rosco`` distribution.
+ROSCO_DECK = "Examples/Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi"
+
+#: Root name of the deck's files (``<root>.fst``, ``<root>_ElastoDyn.dat``, ...).
+DECK_ROOT = "IEA-15-240-RWT-UMaineSemi"
+
+
+def _rosco_file(relpath):
+    try:
+        dist = importlib.metadata.distribution("rosco")
+    except importlib.metadata.PackageNotFoundError as err:
+        raise DeckError(
+            "the 'rosco' package is not installed; it supplies the base deck "
+            "(pip install rosco) — or set engine.deck_dir to a deck folder"
+        ) from err
+    for f in dist.files or ():
+        if str(f).replace("\\", "/") == relpath:
+            return Path(dist.locate_file(f))
+    raise DeckError(f"the installed rosco package has no file {relpath!r}")
+
+
+def base_deck_dir(deck_dir=None):
+    """Folder of the base OpenFAST deck.
+
+    Parameters
+    ----------
+    deck_dir : str or path-like, optional
+        A deck folder named in the config. ``None`` means the deck shipped by ``rosco``,
+        located through the package metadata (never a hard-coded site-packages path).
+
+    Returns
+    -------
+    pathlib.Path
+        Absolute folder holding exactly one ``*.fst`` file.
+
+    Raises
+    ------
+    DeckError
+        If the folder does not exist, cannot be read or holds no single ``.fst`` file.
+    """
+    if deck_dir is None:
+        folder = _rosco_file(f"{ROSCO_DECK}/{DECK_ROOT}.fst").parent
+    else:
+        folder = Path(deck_dir).expanduser()
+    if not folder.is_dir():
+        raise DeckError(f"base deck folder {str(folder)!r} does not exist or is not a folder")
+    try:
+        fst = sorted(folder.glob("*.fst"))
+    except PermissionError as err:
+        raise DeckError(f"base deck folder {str(folder)!r} cannot be read: {err}") from err
+    if len(fst) != 1:
+        raise DeckError(
+            f"base deck folder {str(folder)!r} must hold exactly one .fst file, found "
+            f"{[p.name for p in fst] or 'none'}"
+        )
+    return folder.resolve()
+
+
+def deck_file(deck_dir=None):
+    """The ``.fst`` file of the base deck (see :func:`base_deck_dir`)."""
+    folder = base_deck_dir(deck_dir)
+    return next(folder.glob("*.fst"))
+
+
+def rosco_discon_library():
+    """Path of ROSCO's controller library ``libdiscon.so`` shipped by the ``rosco`` package.
+
+    Raises
+    ------
+    DeckError
+        If rosco is missing or ships no ``libdiscon`` library.
+    """
+    try:
+        dist = importlib.metadata.distribution("rosco")
+    except importlib.metadata.PackageNotFoundError as err:
+        raise DeckError("the 'rosco' package is not installed (pip install rosco)") from err
+    for f in dist.files or ():
+        name = Path(str(f)).name
+        if name.startswith("libdiscon") and name.endswith((".so", ".dylib", ".dll")):
+            return Path(dist.locate_file(f)).resolve()
+    raise DeckError("the installed rosco package ships no libdiscon library")

@@ -1,0 +1,181 @@
+"""Simulation engines behind one interface (DESIGN §3).
+
+A :class:`Case` is one simulation request: the wave elevation at the platform, a TMD
+schedule (stiffness and damping of each of the three hull TMDs, piecewise constant between
+controller updates), the fidelity, and the time step. Every engine module
+(``fowtwin.engines.surrogate``, ``fowtwin.engines.openfast``) provides
+
+* ``simulate(case, **options) -> xarray.Dataset`` with OpenFAST channel names and units
+  (``PtfmSurge`` [m], ``PtfmHeave`` [m], ``PtfmPitch`` [degree], ``TwrBsMyt`` [kN m],
+  ``Wave1Elev`` [m], ``SStC{n}_ZQ`` [m], ``SStC{n}_ZQD`` [m s-1], ``SStC{n}_Fzi`` [N]) on
+  coordinate ``time`` [s], and attrs ``engine``, ``engine_version``, ``fidelity``, ``case_id``;
+* ``simulate_batch(cases, **options) -> list[xarray.Dataset]`` (the GAs pass a whole
+  population; the surrogate vectorises it, OpenFAST runs one process per case).
+
+:func:`get_engine` is the dispatch table from engine name to module.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+from dataclasses import dataclass, field
+
+import numpy as np
+import xarray as xr
+
+__all__ = [
+    "CHANNELS",
+    "ENGINES",
+    "FIDELITIES",
+    "TMDS",
+    "Case",
+    "constant_schedule",
+    "get_engine",
+    "make_schedule",
+]
+
+#: Engine name -> module implementing ``simulate``/``simulate_batch``.
+ENGINES = {
+    "surrogate": "fowtwin.engines.surrogate",
+    "openfast": "fowtwin.engines.openfast",
+}
+
+#: Model fidelities every engine accepts.
+FIDELITIES = ("full", "simplified")
+
+#: TMD numbers (hull columns 1..3, OpenFAST SStC numbering).
+TMDS = (1, 2, 3)
+
+#: Output channels every engine returns (OpenFAST names).
+CHANNELS = (
+    "Wave1Elev",
+    "PtfmSurge",
+    "PtfmHeave",
+    "PtfmPitch",
+    "TwrBsMyt",
+    *(f"SStC{n}_{q}" for q in ("ZQ", "ZQD", "Fzi") for n in TMDS),
+)
+
+
+def get_engine(name):
+    """The engine module registered under ``name``.
+
+    Raises
+    ------
+    KeyError
+        If ``name`` is not one of :data:`ENGINES` (``auto`` is resolved by the caller).
+    """
+    try:
+        return importlib.import_module(ENGINES[name])
+    except KeyError:
+        raise KeyError(f"unknown engine {name!r}; known engines: {sorted(ENGINES)}") from None
+
+
+def make_schedule(time, stiffness, damping):
+    """A TMD schedule: stiffness and damping per TMD, each row holding from its time on.
+
+    Parameters
+    ----------
+    time : array-like, shape (n,)
+        Controller update instants, strictly increasing, the first one 0. [s]
+    stiffness : array-like, shape (n, 3) or (3,)
+        Spring stiffness K of TMDs 1..3 from each instant on. [N m-1]
+    damping : array-like, shape (n, 3) or (3,)
+        Damping coefficient C of TMDs 1..3 from each instant on. [N s m-1]
+
+    Returns
+    -------
+    xarray.Dataset
+        ``stiffness`` and ``damping`` on dims (``time``, ``tmd``).
+
+    Raises
+    ------
+    ValueError
+        If times are not increasing from 0, a stiffness is not positive and finite, or a
+        damping is negative or not finite.
+    """
+    t = np.atleast_1d(np.asarray(time, dtype=float))
+    k = np.broadcast_to(np.asarray(stiffness, dtype=float), (t.size, len(TMDS))).copy()
+    c = np.broadcast_to(np.asarray(damping, dtype=float), (t.size, len(TMDS))).copy()
+    if t[0] != 0 or np.any(np.diff(t) <= 0):
+        raise ValueError("schedule times must start at 0 s and increase strictly")
+    if not np.all(np.isfinite(k)) or np.any(k <= 0):
+        bad = k[~(np.isfinite(k) & (k > 0))][0]
+        raise ValueError(f"TMD stiffness must be positive and finite [N m-1], got {bad!r}")
+    if not np.all(np.isfinite(c)) or np.any(c < 0):
+        bad = c[~(np.isfinite(c) & (c >= 0))][0]
+        raise ValueError(f"TMD damping must be non-negative and finite [N s m-1], got {bad!r}")
+    return xr.Dataset(
+        {"stiffness": (("time", "tmd"), k), "damping": (("time", "tmd"), c)},
+        coords={"time": t, "tmd": np.array(TMDS)},
+    )
+
+
+def constant_schedule(stiffness, damping):
+    """A schedule that holds one K and C per TMD for the whole run (see :func:`make_schedule`)."""
+    return make_schedule([0.0], stiffness, damping)
+
+
+@dataclass(frozen=True)
+class Case:
+    """One simulation request.
+
+    Parameters
+    ----------
+    elevation : xarray.DataArray
+        Wave elevation at the platform centre on a uniform ``time`` coordinate starting at 0
+        (``Wave1Elev``). [m]
+    schedule : xarray.Dataset
+        TMD schedule from :func:`make_schedule`.
+    fidelity : {"full", "simplified"}
+        Model fidelity.
+    dt : float
+        Integration and output time step. [s]
+    duration : float, optional
+        Simulated time; defaults to the elevation record's length. [s]
+    name : str
+        Human-readable label used in logs (not part of :attr:`case_id`).
+    """
+
+    elevation: xr.DataArray
+    schedule: xr.Dataset
+    fidelity: str = "full"
+    dt: float = 0.05
+    duration: float | None = None
+    name: str = field(default="case", compare=False)
+
+    def __post_init__(self):
+        if self.fidelity not in FIDELITIES:
+            raise ValueError(f"fidelity must be one of {FIDELITIES}, got {self.fidelity!r}")
+        if not self.dt > 0:
+            raise ValueError(f"dt must be positive [s], got {self.dt!r}")
+        t = self.elevation["time"].values
+        if t.size < 2 or t[0] != 0 or not np.allclose(np.diff(t), t[1] - t[0]):
+            raise ValueError("elevation must be on a uniform time coordinate starting at 0 s")
+        if not np.all(np.isfinite(self.elevation.values)):
+            raise ValueError("elevation contains NaN or Inf")
+        if self.duration is not None and self.duration > t[-1] + 1e-9:
+            raise ValueError(
+                f"duration {self.duration} s is longer than the elevation record ({t[-1]} s)"
+            )
+
+    @property
+    def tmax(self):
+        """Simulated time [s]."""
+        return float(self.duration if self.duration is not None else self.elevation.time[-1])
+
+    @property
+    def case_id(self):
+        """Stable hash of everything that determines the result (16 hex digits)."""
+        h = hashlib.sha256()
+        for arr in (
+            self.elevation["time"].values,
+            self.elevation.values,
+            self.schedule["time"].values,
+            self.schedule["stiffness"].values,
+            self.schedule["damping"].values,
+        ):
+            h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
+        h.update(f"{self.fidelity}|{self.dt!r}|{self.tmax!r}".encode())
+        return h.hexdigest()[:16]
