@@ -45,3 +45,30 @@ engine:
 # --- Hull TMDs ------------------------------------------------------------------------------
 tmd:
   mass: 686000.0             # m of each of the three TMDs [kg] (eq. 8)
+
+# --- Sea-state detection ("SS detection scheme and optimization", eqs 3-7, Tables 2-3) -----
+detection:
+  update_interval_s: 30      # detector update step = evaluation instants of eq. 7 [s]
+  min_waves: 3               # a window with fewer waves holds the previous estimate [-]
+  forecast: designed         # FSSC future waves = the designed train itself (paper's assumption)
+  schemes:                   # GA problems detection_{scheme}_{test}; bounds = Table 2
+    cssc:
+      generations: 40        # paper: 40 for CSSC
+      genes: {P1: [100, 3600], P2: [0, 1]}        # P1 = past window [s], P2 = weight shape [-]
+    fssc:
+      generations: 60        # paper: 60 for FSSC (more genes)
+      genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}  # P3 [s], P4 [-]
+  ga:                        # fowtwin.ga settings (schema $defs/ga_settings)
+    population: 60           # paper: 60 individuals
+    gens_per_step: 10        # generations per job/checkpoint (result does not depend on it)
+    seed: 1                  # with the problem name, seeds Python's random and NumPy
+    hall_of_fame: 5          # best distinct individuals kept
+    elite: 1                 # best individual survives every generation
+    tournament_size: 3       # DEAP selTournament
+    crossover: sbx           # DEAP cxSimulatedBinaryBounded (or blend)
+    crossover_probability: 0.9
+    crossover_eta: 15.0      # SBX crowding degree [-]
+    mutation: polynomial     # DEAP mutPolynomialBounded
+    mutation_probability: 0.3
+    mutation_eta: 20.0       # polynomial-mutation crowding degree [-]
+    gene_mutation_probability: null   # per-gene mutation probability; null = 1/n_genes

@@ -73,6 +73,110 @@ $defs:
         default: 0
         description: wave seed of the test's blocks [-]
 
+  bounds:
+    type: array
+    description: "[lower, upper] bounds of a GA gene (lower < upper), in the gene's unit"
+    minItems: 2
+    maxItems: 2
+    items: {type: number}
+  ga_settings:
+    type: object
+    description: genetic-algorithm settings shared by every problem of a stage (fowtwin.ga)
+    additionalProperties: false
+    default: {}
+    properties:
+      population:
+        type: integer
+        minimum: 2
+        default: 60
+        description: individuals per generation [-], >= 2
+      gens_per_step:
+        type: integer
+        minimum: 1
+        default: 10
+        description: generations per workflow job, one checkpoint per job (does not change the result) [-]
+      seed:
+        type: integer
+        minimum: 0
+        default: 1
+        description: GA seed [-]; with the problem name it seeds Python's random and NumPy
+      hall_of_fame:
+        type: integer
+        minimum: 1
+        default: 5
+        description: best distinct individuals kept [-], >= elite
+      elite:
+        type: integer
+        minimum: 0
+        default: 1
+        description: hall-of-fame individuals copied over the worst children each generation [-]
+      tournament_size:
+        type: integer
+        minimum: 1
+        default: 3
+        description: individuals per selection tournament (DEAP selTournament) [-]
+      crossover:
+        enum: [sbx, blend]
+        default: sbx
+        description: bounded simulated binary crossover (DEAP cxSimulatedBinaryBounded) or blend (cxBlend, clipped)
+      crossover_probability:
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.9
+        description: probability that a pair of children is crossed [-]
+      crossover_eta:
+        type: number
+        exclusiveMinimum: 0
+        default: 15.0
+        description: SBX crowding degree [-] (larger = children closer to their parents)
+      blend_alpha:
+        type: number
+        minimum: 0
+        default: 0.5
+        description: blend-crossover extent [-]
+      mutation:
+        enum: [polynomial]
+        default: polynomial
+        description: bounded polynomial mutation (DEAP mutPolynomialBounded)
+      mutation_probability:
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.3
+        description: probability that a child is mutated [-]
+      mutation_eta:
+        type: number
+        exclusiveMinimum: 0
+        default: 20.0
+        description: polynomial-mutation crowding degree [-]
+      gene_mutation_probability:
+        type: [number, "null"]
+        minimum: 0
+        maximum: 1
+        default: null
+        description: probability that each gene of a mutated child changes [-]; null = 1/number of genes
+  detection_scheme:
+    type: object
+    description: GA problem of one detector (Table 2 bounds, generations)
+    additionalProperties: false
+    required: [genes, generations]
+    properties:
+      generations:
+        type: integer
+        minimum: 1
+        description: GA generations after the initial population [-] (paper 40 for CSSC, 60 for FSSC)
+      genes:
+        type: object
+        description: "gene bounds (Table 2): P1 = past window [s], P2 = weight shape [-], P3 = future window [s], P4 = forecast weight [-]"
+        additionalProperties: false
+        required: [P1, P2]
+        properties:
+          P1: {$ref: "#/$defs/bounds"}
+          P2: {$ref: "#/$defs/bounds"}
+          P3: {$ref: "#/$defs/bounds"}
+          P4: {$ref: "#/$defs/bounds"}
+
 properties:
   study:
     type: string
@@ -204,3 +308,41 @@ properties:
         exclusiveMinimum: 0
         default: 686000.0
         description: m, mass of each TMD [kg] (eq. 8)
+
+  detection:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: sea-state detection (PSSC/CSSC/FSSC, eqs 3-7) and its GA (Tables 2-3)
+    properties:
+      update_interval_s:
+        type: number
+        exclusiveMinimum: 0
+        default: 30
+        description: time between detector updates (evaluation instants of eq. 7) [s]
+      min_waves:
+        type: integer
+        minimum: 1
+        default: 3
+        description: fewer waves with positive weight in a window -> the previous estimate is held [-]
+      forecast:
+        enum: [designed]
+        default: designed
+        description: FSSC future waves; 'designed' = the designed wave train itself (the study's assumption)
+      schemes:
+        type: object
+        additionalProperties: false
+        default:
+          cssc: {generations: 40, genes: {P1: [100, 3600], P2: [0, 1]}}
+          fssc: {generations: 60, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
+        description: GA-tuned detectors (PSSC is evaluated with the CSSC's best P1)
+        properties:
+          cssc:
+            allOf: [{$ref: "#/$defs/detection_scheme"}]
+          fssc:
+            allOf:
+              - {$ref: "#/$defs/detection_scheme"}
+              - properties: {genes: {required: [P1, P2, P3, P4]}}
+      ga:
+        $ref: "#/$defs/ga_settings"
+        default: {}

@@ -18,3 +18,8 @@ tests:
     block_s: [400, 300]
     ramp_s: 30
     seed: 12
+detection:                   # tiny GAs: 8 individuals, 3 generations, checkpoints 0, 2, 3
+  schemes:
+    cssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1]}}
+    fssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
+  ga: {population: 8, gens_per_step: 2}

@@ -169,9 +169,63 @@ def _check_tests(config):
                 )
 
 
+def _ga_blocks(config):
+    """(key, GA settings) of every ``<section>.ga`` block (detection, lookup, ...)."""
+    for name, section in config.items():
+        if isinstance(section, Mapping) and isinstance(section.get("ga"), Mapping):
+            yield f"{name}.ga", section["ga"]
+
+
+def _check_ga(config):
+    for key, ga in _ga_blocks(config):
+        pop = ga.get("population")
+        if pop is not None and pop < 2:
+            yield (
+                f"config key '{key}.population': bad value {pop!r}: a GA needs at least 2 "
+                "individuals"
+            )
+            continue
+        for sub, limit, rel in (("elite", pop, "below"), ("tournament_size", pop, "at most")):
+            v = ga.get(sub)
+            if v is None or pop is None:
+                continue
+            if (rel == "below" and v >= limit) or (rel == "at most" and v > limit):
+                yield (
+                    f"config key '{key}.{sub}': bad value {v!r}: must be {rel} "
+                    f"{key}.population = {pop}"
+                )
+        if ga.get("hall_of_fame") is not None and ga["hall_of_fame"] < ga.get("elite", 0):
+            yield (
+                f"config key '{key}.hall_of_fame': bad value {ga['hall_of_fame']!r}: must be "
+                f">= {key}.elite = {ga['elite']}"
+            )
+    schemes = config.get("detection", {}).get("schemes", {})
+    limits = {"P1": (0, None), "P2": (0, 1), "P3": (0, None), "P4": (0, None)}
+    for scheme, spec in schemes.items():
+        for gene, (lo, hi) in spec.get("genes", {}).items():
+            k = f"detection.schemes.{scheme}.genes.{gene}"
+            if not lo < hi:
+                yield (
+                    f"config key '{k}': bad value {[lo, hi]!r}: GA bounds must be "
+                    "[lower, upper] with lower < upper"
+                )
+            low_lim, high_lim = limits[gene]
+            if lo < low_lim or (high_lim is not None and hi > high_lim):
+                allowed = f"[{low_lim}, {high_lim if high_lim is not None else 'inf'}]"
+                yield (
+                    f"config key '{k}': bad value {[lo, hi]!r}: {gene} bounds must lie "
+                    f"within {allowed} (eqs 4-6)"
+                )
+
+
 #: Cross-field checks run after the schema, in order; each yields error messages. A stage
 #: that adds config keys with relations between them appends its check here.
-CHECKS: list[Callable[[Mapping], object]] = [_check_sea_states, _check_waves, _check_tests]
+CHECKS: list[Callable[[Mapping], object]] = [
+    _check_sea_states,
+    _check_waves,
+    _check_tests,
+    _check_ga,
+]
 
 
 def validate_config(config, schema_path=None):

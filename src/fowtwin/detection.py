@@ -1,0 +1,712 @@
+"""Sea-state detection: PSSC, CSSC and FSSC detectors and the objective of eq. 7.
+
+At evaluation instants t_k every ``update_interval`` seconds a detector estimates the sea
+state from the zero up-crossing waves of a window around t_k (section "SS detection scheme
+and optimization" of the reference study [1]_, eqs 3-7, fig 5):
+
+* **PSSC** (past): waves of the past window (t − P1, t], weight w = 1.
+* **CSSC** (current): the same window with the polynomial weight of eqs 3-6,
+  ``w(τ) = a τ² + b τ`` (c = 0), τ = t_end − (t − P1) the wave's time since the window
+  start, ``b = 2 P2 / P1`` (eq. 6) and ``a = (1 − b P1) / P1²`` (eq. 5), so that w = 0 at the
+  window start, w = 1 at "now", and P2 = 1/2 is the linear weight τ / P1.
+* **FSSC** (future): the CSSC window plus the forecast waves of (t, t + P3], each with the
+  constant weight P4 = w_F. The forecast comes from a ``forecast`` callable
+  (see :func:`designed_forecast`, the study's assumption that the forecast is the designed
+  wave train itself), so a real wave predictor can be plugged in.
+
+**Which time places a wave in a window.** A wave is known once it is complete, so a wave
+belongs to a window, and gets its weight, by its *end* crossing time t_end: it is in the past
+window when t − P1 < t_end ≤ t and in the future window when t < t_end ≤ t + P3.
+
+**How weights enter.** The estimates are the weighted significant statistics of
+:func:`fowtwin.waves.significant_wave_statistics`: waves ranked by height, the "highest third"
+is the highest waves whose cumulative weight reaches one third of the window's total weight
+(the boundary wave enters with the fraction that fills it), and Hs (H1/3) and Te (T1/3, the
+study's T_s "average of the third biggest wave period") are the weighted means of height and
+period over that third. Weight therefore acts like a number of copies of a wave.
+
+**Too few waves.** When a window holds fewer than ``min_waves`` (default 3) waves with
+positive weight, the previous instant's estimate is held (flag ``estimate_held``); instants
+before the first valid estimate are NaN and are left out of eq. 7 (their number is in the
+flag). No NaN reaches the objective.
+
+**Objective (eq. 7).** C = (1/N) Σ_k ½ (|Hs_k − Hs_target,k| + |Te_k − Tp_target,k|) over the
+N evaluation instants with an estimate, the designed Hs(t), Tp(t) of the test taken at t_k.
+The ``‖·‖`` of eq. 7 is read as the absolute value at each instant (a two-norm of a scalar);
+the unit mix (m + s) is the study's.
+
+Speed: a detector is evaluated at all instants at once. The candidate waves of every instant
+(the widest past and future windows of the search) are ranked by height once
+(:class:`WindowedWaves`); a detector then only computes weights and cumulative sums on that
+(instants × candidates) matrix, with no sorting.
+
+References
+----------
+.. [1] The reference study, "Digital Twin Model Development for Mitigating Floating Offshore
+   Wind Turbine Motions Due to Wave Actions", eqs 3-7, Tables 2-3, figs 5-6.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Mapping
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from fowtwin.io import read_dataset, write_dataset
+from fowtwin.waves import zero_upcrossing_waves
+
+logger = logging.getLogger(__name__)
+
+__all__ = [
+    "FORECASTS",
+    "SCHEMES",
+    "DetectionObjective",
+    "WindowedWaves",
+    "designed_forecast",
+    "detect",
+    "detection_dataset",
+    "evaluation_instants",
+    "ga_evaluator",
+    "objective",
+    "polynomial_weight",
+    "table3",
+]
+
+#: Detector name -> its parameters (genes), in order.
+SCHEMES = {
+    "pssc": ("P1",),
+    "cssc": ("P1", "P2"),
+    "fssc": ("P1", "P2", "P3", "P4"),
+}
+
+
+def _check_scheme(scheme):
+    if scheme not in SCHEMES:
+        raise ValueError(
+            f"scheme {scheme!r} is not known; choose one of {list(SCHEMES)}"
+        )
+    return scheme
+
+
+# --- weights, instants, forecast ----------------------------------------------------------
+
+
+def polynomial_weight(tau, window, p2):
+    """Past weight of the CSSC/FSSC, eqs 3-6: ``w = a τ² + b τ`` with c = 0.
+
+    Parameters
+    ----------
+    tau : array-like
+        Time since the window start, 0 ≤ τ ≤ window (0 = start, window = now). [s]
+    window : float or array-like
+        P1 = Δt_p, window length. [s]
+    p2 : float or array-like
+        P2 in [0, 1]: b = 2 P2 / Δt_p (eq. 6), a = (1 − b Δt_p) / Δt_p² (eq. 5).
+        P2 = 1/2 gives the linear weight τ / Δt_p; P2 = 0 the quadratic (τ/Δt_p)²;
+        P2 = 1 the concave 2τ/Δt_p − (τ/Δt_p)². [-]
+
+    Returns
+    -------
+    numpy.ndarray
+        w(τ), 0 at τ = 0 and 1 at τ = Δt_p. [-]
+    """
+    tau = np.asarray(tau, dtype=float)
+    window = np.asarray(window, dtype=float)
+    b = 2.0 * np.asarray(p2, dtype=float) / window
+    a = (1.0 - b * window) / window**2
+    return a * tau**2 + b * tau
+
+
+def evaluation_instants(time, update_interval):
+    """Detector update instants t_k = t_0 + k Δu, k = 1, 2, ..., within the record.
+
+    Parameters
+    ----------
+    time : array-like
+        Sample times of the record. [s]
+    update_interval : float
+        Δu, time between detector updates. [s]
+
+    Returns
+    -------
+    numpy.ndarray
+        The instants. [s]
+    """
+    t = np.asarray(time, dtype=float)
+    if update_interval <= 0:
+        raise ValueError(f"update_interval = {update_interval!r} s must be > 0")
+    n = int(np.floor((t[-1] - t[0]) / update_interval + 1e-9))
+    return t[0] + update_interval * np.arange(1, n + 1)
+
+
+def designed_forecast(waves, instants):
+    """The study's forecast: the future waves are the designed train's own waves.
+
+    A forecast is a callable ``forecast(waves, instants) -> Dataset`` returning the predicted
+    zero up-crossing waves (``height`` [m], ``period`` [s], ``end`` [s]) either on dim
+    ``wave`` (one forecast valid for every instant) or on dims (``time``, ``wave``) with one
+    row per instant (a forecast issued at each t_k; pad with NaN). Only the forecast waves
+    with t_k < end ≤ t_k + P3 are used at instant t_k.
+
+    Parameters
+    ----------
+    waves : xarray.Dataset
+        Measured waves of the record (:func:`fowtwin.waves.zero_upcrossing_waves`).
+    instants : numpy.ndarray
+        Evaluation instants. [s]
+
+    Returns
+    -------
+    xarray.Dataset
+        ``waves`` itself (a perfect forecast).
+    """
+    return waves
+
+
+#: Forecast models by name (config ``detection.forecast``).
+FORECASTS: Mapping[str, Callable] = {"designed": designed_forecast}
+
+
+# --- windowed candidate waves ---------------------------------------------------------------
+
+
+class WindowedWaves:
+    """Candidate waves of every instant, ranked by height once, for fast detection.
+
+    Row k holds the measured waves with t_k − past_max < end ≤ t_k and the forecast waves
+    with t_k < end ≤ t_k + future_max, sorted by decreasing height (ties in record order),
+    padded with zero-height, never-weighted entries.
+
+    Parameters
+    ----------
+    waves : xarray.Dataset
+        Measured waves (``height``, ``period``, ``end`` on ``wave``).
+    instants : array-like, shape (K,)
+        Evaluation instants. [s]
+    past_max : float
+        Longest past window any detector will use. [s]
+    future_max : float
+        Longest future window (0 = none). [s]
+    forecast : callable, optional
+        See :func:`designed_forecast` (the default).
+    """
+
+    def __init__(self, waves, instants, *, past_max, future_max=0.0, forecast=None):
+        t = np.asarray(instants, dtype=float)[:, None]
+        self.instants = t[:, 0]
+        self.past_max = float(past_max)
+        self.future_max = float(future_max)
+        e = waves["end"].values[None, :]
+        h = waves["height"].values[None, :]
+        p = waves["period"].values[None, :]
+        in_past = (e > t - past_max) & (e <= t)
+        parts_e, parts_h, parts_p, parts_src, parts_in = [e], [h], [p], [0], [in_past]
+        if future_max > 0:
+            fc = (forecast or designed_forecast)(waves, self.instants)
+            fe, fh, fp = (
+                np.asarray(fc[v].values, dtype=float)
+                for v in ("end", "height", "period")
+            )
+            if fe.ndim == 1:
+                fe, fh, fp = fe[None, :], fh[None, :], fp[None, :]
+            in_future = np.isfinite(fe) & (fe > t) & (fe <= t + future_max)
+            parts_e.append(fe)
+            parts_h.append(fh)
+            parts_p.append(fp)
+            parts_src.append(1)
+            parts_in.append(in_future)
+        shape = (t.shape[0], sum(x.shape[1] for x in parts_e))
+        e_all = np.concatenate(
+            [np.broadcast_to(x, (shape[0], x.shape[1])) for x in parts_e], 1
+        )
+        h_all = np.concatenate(
+            [np.broadcast_to(x, (shape[0], x.shape[1])) for x in parts_h], 1
+        )
+        p_all = np.concatenate(
+            [np.broadcast_to(x, (shape[0], x.shape[1])) for x in parts_p], 1
+        )
+        src = np.concatenate(
+            [
+                np.full((shape[0], x.shape[1]), s, dtype=np.int8)
+                for x, s in zip(parts_e, parts_src, strict=True)
+            ],
+            1,
+        )
+        inside = np.concatenate(
+            [np.broadcast_to(x, (shape[0], x.shape[1])) for x in parts_in], 1
+        )
+        key = np.where(inside, -h_all, np.inf)
+        order = np.argsort(key, axis=1, kind="stable")
+        m = max(int(inside.sum(1).max(initial=0)), 1)
+        order = order[:, :m]
+        take = lambda a: np.take_along_axis(a, order, 1)  # noqa: E731
+        self.inside = take(inside)
+        self.end = np.where(self.inside, take(e_all), np.nan)
+        self.height = np.where(self.inside, take(h_all), 0.0)
+        self.period = np.where(self.inside, take(p_all), 0.0)
+        self.future = self.inside & (take(src) == 1)
+        self.past = self.inside & ~self.future
+
+    def weights(self, scheme, P1, P2=0.5, P3=0.0, P4=1.0):
+        """Weight of every candidate wave at every instant, shape (K, M). [-]"""
+        _check_scheme(scheme)
+        if P1 > self.past_max + 1e-9:
+            raise ValueError(
+                f"P1 = {P1} s exceeds the prepared past window {self.past_max} s"
+            )
+        t = self.instants[:, None]
+        tau = self.end - (t - P1)
+        past = self.past & (tau > 0)
+        if scheme == "pssc":
+            w = np.where(past, 1.0, 0.0)
+        else:
+            w = np.where(past, polynomial_weight(np.where(past, tau, 0.0), P1, P2), 0.0)
+        if scheme == "fssc" and P3 > 0:
+            if P3 > self.future_max + 1e-9:
+                raise ValueError(
+                    f"P3 = {P3} s exceeds the prepared future window {self.future_max} s"
+                )
+            fut = self.future & (self.end <= t + P3)
+            w = w + np.where(fut, float(P4), 0.0)
+        return w
+
+    def statistics(self, w, *, min_waves=3):
+        """Weighted H1/3 and T1/3 per instant from weights on the ranked candidates.
+
+        Same definition as :func:`fowtwin.waves.significant_wave_statistics`, computed on
+        the pre-ranked rows (no sorting), then the fallback for sparse windows.
+
+        Returns
+        -------
+        tuple of numpy.ndarray
+            ``(Hs [m], Te [s], n_waves, held)`` per instant.
+        """
+        total = w.sum(1, keepdims=True)
+        cum = np.cumsum(w, 1)
+        eff = np.clip(np.minimum(cum, total / 3.0) - (cum - w), 0.0, None)
+        norm = eff.sum(1)
+        n = (w > 0).sum(1)
+        ok = (n >= min_waves) & (norm > 0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            hs = np.where(ok, (eff * self.height).sum(1) / norm, np.nan)
+            te = np.where(ok, (eff * self.period).sum(1) / norm, np.nan)
+        return _hold(hs, ok), _hold(te, ok), n, ~ok
+
+
+def _hold(x, ok):
+    """Forward-fill invalid entries with the last valid one (leading ones stay NaN)."""
+    idx = np.where(ok, np.arange(x.size), -1)
+    idx = np.maximum.accumulate(idx)
+    return np.where(idx >= 0, x[np.maximum(idx, 0)], np.nan)
+
+
+# --- detectors and objective ------------------------------------------------------------------
+
+
+def detect(
+    waves,
+    instants,
+    *,
+    scheme,
+    P1,
+    P2=0.5,
+    P3=0.0,
+    P4=1.0,
+    forecast=None,
+    min_waves=3,
+):
+    """Estimated Hs(t) and Te(t) of one detector at every instant.
+
+    Parameters
+    ----------
+    waves : xarray.Dataset
+        Zero up-crossing waves of the whole record
+        (:func:`fowtwin.waves.zero_upcrossing_waves`, computed once).
+    instants : array-like
+        Evaluation instants. [s]
+    scheme : {"pssc", "cssc", "fssc"}
+    P1 : float
+        Δt_p, past window. [s]
+    P2 : float
+        Past-weight shape (eq. 6), CSSC/FSSC only. [-]
+    P3 : float
+        Δt_F, future window, FSSC only. [s]
+    P4 : float
+        w_F, weight of the forecast waves, FSSC only. [-]
+    forecast : callable, optional
+        Forecast model (default :func:`designed_forecast`).
+    min_waves : int
+        Fewer waves with positive weight: hold the previous estimate. [-]
+
+    Returns
+    -------
+    xarray.Dataset
+        On dim ``time`` (the instants): ``Hs_detected`` [m], ``Te_detected`` [s],
+        ``n_waves_window`` and ``estimate_held``.
+    """
+    _check_scheme(scheme)
+    future = P3 if scheme == "fssc" else 0.0
+    ww = WindowedWaves(
+        waves, instants, past_max=P1, future_max=future, forecast=forecast
+    )
+    w = ww.weights(scheme, P1, P2, P3, P4)
+    hs, te, n, held = ww.statistics(w, min_waves=min_waves)
+    return xr.Dataset(
+        {
+            "Hs_detected": ("time", hs),
+            "Te_detected": ("time", te),
+            "n_waves_window": ("time", n.astype(np.int32)),
+            "estimate_held": ("time", held.astype(np.int8)),
+        },
+        coords={"time": ww.instants},
+    )
+
+
+def objective(hs, te, hs_target, tp_target):
+    """Objective of eq. 7: mean over instants of ½(|ΔHs| + |ΔT|).
+
+    Parameters
+    ----------
+    hs, te : array-like
+        Estimated significant height [m] and period [s]; NaN instants are left out.
+    hs_target, tp_target : array-like
+        Designed Hs [m] and Tp [s] at the same instants.
+
+    Returns
+    -------
+    float
+        C of eq. 7 (m and s added as numbers, as in the study). [-]
+
+    Raises
+    ------
+    ValueError
+        If no instant has an estimate.
+    """
+    err = 0.5 * (
+        np.abs(np.asarray(hs, float) - np.asarray(hs_target, float))
+        + np.abs(np.asarray(te, float) - np.asarray(tp_target, float))
+    )
+    ok = np.isfinite(err)
+    if not ok.any():
+        raise ValueError("eq. 7: no evaluation instant has an estimate")
+    return float(err[ok].mean())
+
+
+def _targets(train, instants):
+    t = train["time"].values
+    return (
+        np.interp(instants, t, train["Hs_target"].values),
+        np.interp(instants, t, train["Tp_target"].values),
+    )
+
+
+class DetectionObjective:
+    """Batch evaluator of eq. 7 for one detector and one test train (for :mod:`fowtwin.ga`).
+
+    The zero up-crossings are computed once and the candidate waves ranked once, for the
+    widest windows of the search; each call then evaluates many parameter sets.
+
+    Parameters
+    ----------
+    train : xarray.Dataset
+        Test train: ``Wave1Elev``, ``Hs_target``, ``Tp_target`` on ``time``.
+    scheme : {"pssc", "cssc", "fssc"}
+    gene_names : sequence of str
+        Names of the columns of the genes passed to ``__call__`` (a subset of P1..P4 that
+        contains the scheme's parameters; others take their neutral values P2 = 1/2,
+        P3 = 0, P4 = 1).
+    update_interval : float
+        Δu. [s]
+    past_max, future_max : float
+        Widest P1 and P3 of the search. [s]
+    forecast : callable, optional
+    min_waves : int
+    """
+
+    def __init__(
+        self,
+        train,
+        *,
+        scheme,
+        gene_names,
+        update_interval,
+        past_max,
+        future_max=0.0,
+        forecast=None,
+        min_waves=3,
+    ):
+        self.scheme = _check_scheme(scheme)
+        self.gene_names = list(gene_names)
+        missing = [g for g in SCHEMES[scheme] if g not in self.gene_names]
+        unknown = [g for g in self.gene_names if g not in SCHEMES["fssc"]]
+        if missing or unknown:
+            raise ValueError(
+                f"{scheme} needs genes {list(SCHEMES[scheme])}; got {self.gene_names}"
+            )
+        self.min_waves = int(min_waves)
+        self.waves = zero_upcrossing_waves(
+            train["Wave1Elev"].values, train["time"].values
+        )
+        self.instants = evaluation_instants(train["time"].values, update_interval)
+        self.hs_target, self.tp_target = _targets(train, self.instants)
+        self.windows = WindowedWaves(
+            self.waves,
+            self.instants,
+            past_max=past_max,
+            future_max=future_max if scheme == "fssc" else 0.0,
+            forecast=forecast,
+        )
+        logger.info(
+            "%s objective: %d waves, %d instants, %d candidates per instant",
+            scheme,
+            self.waves.sizes["wave"],
+            self.instants.size,
+            self.windows.height.shape[1],
+        )
+
+    def parameters(self, genes):
+        """One gene row as a {P1, P2, P3, P4} dict (neutral values for absent genes)."""
+        p = {"P1": np.nan, "P2": 0.5, "P3": 0.0, "P4": 1.0}
+        p.update(zip(self.gene_names, map(float, genes), strict=True))
+        return p
+
+    def estimates(self, genes):
+        """``(Hs, Te, n_waves, held)`` per instant for one gene row."""
+        w = self.windows.weights(self.scheme, **self.parameters(genes))
+        return self.windows.statistics(w, min_waves=self.min_waves)
+
+    def __call__(self, genes):
+        genes = np.atleast_2d(np.asarray(genes, dtype=float))
+        out = np.empty(len(genes))
+        for i, row in enumerate(genes):
+            hs, te, _, _ = self.estimates(row)
+            out[i] = objective(hs, te, self.hs_target, self.tp_target)
+        return out
+
+
+def ga_evaluator(
+    inputs,
+    *,
+    scheme,
+    gene_names,
+    update_interval_s,
+    past_max_s,
+    future_max_s=0.0,
+    forecast="designed",
+    min_waves=3,
+):
+    """Evaluator factory for :func:`fowtwin.ga.run_checkpoint_step` (``"fowtwin.detection:ga_evaluator"``).
+
+    Parameters
+    ----------
+    inputs : Mapping
+        ``train``: path of the test train (``results/waves/test_{test}.nc``).
+    scheme, gene_names, min_waves
+        See :class:`DetectionObjective`.
+    update_interval_s, past_max_s, future_max_s : float
+        Δu and the widest P1, P3. [s]
+    forecast : str
+        Name in :data:`FORECASTS`.
+
+    Returns
+    -------
+    DetectionObjective
+    """
+    train = read_dataset(
+        inputs["train"], required=["Wave1Elev", "Hs_target", "Tp_target"]
+    )
+    return DetectionObjective(
+        train,
+        scheme=scheme,
+        gene_names=gene_names,
+        update_interval=update_interval_s,
+        past_max=past_max_s,
+        future_max=future_max_s,
+        forecast=_forecast(forecast),
+        min_waves=min_waves,
+    )
+
+
+def _forecast(name):
+    try:
+        return FORECASTS[name]
+    except KeyError:
+        raise ValueError(
+            f"forecast {name!r} is not known; choose one of {list(FORECASTS)}"
+        ) from None
+
+
+# --- outputs --------------------------------------------------------------------------------
+
+
+def detection_dataset(
+    train,
+    parameters,
+    *,
+    scheme,
+    update_interval_s,
+    forecast="designed",
+    min_waves=3,
+    test=None,
+):
+    """The detector's estimates over a test with given parameters (``detection/{scheme}_{test}.nc``).
+
+    Parameters
+    ----------
+    train : xarray.Dataset
+        Test train (``Wave1Elev``, ``Hs_target``, ``Tp_target``).
+    parameters : Mapping
+        P1..P4 values; the scheme's parameters must be present, others are ignored.
+    scheme : {"pssc", "cssc", "fssc"}
+    update_interval_s : float
+        Δu. [s]
+    forecast : str
+        Name in :data:`FORECASTS`.
+    min_waves : int
+    test : str, optional
+        Test name (attribute).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``Hs_detected``, ``Te_detected``, ``Hs_target``, ``Tp_target``, ``n_waves_window``,
+        ``estimate_held`` on ``time`` (instants); scalars ``P1``..``P4`` (NaN = not a
+        parameter of the scheme) and ``detection_objective``.
+    """
+    _check_scheme(scheme)
+    p = {k: float(parameters[k]) for k in SCHEMES[scheme]}
+    waves = zero_upcrossing_waves(train["Wave1Elev"].values, train["time"].values)
+    instants = evaluation_instants(train["time"].values, update_interval_s)
+    ds = detect(
+        waves,
+        instants,
+        scheme=scheme,
+        forecast=_forecast(forecast),
+        min_waves=min_waves,
+        **p,
+    )
+    hs_t, tp_t = _targets(train, instants)
+    ds["Hs_target"] = ("time", hs_t)
+    ds["Tp_target"] = ("time", tp_t)
+    for k in SCHEMES["fssc"]:
+        ds[k] = ((), p.get(k, np.nan))
+    ds["detection_objective"] = (
+        (),
+        objective(ds["Hs_detected"], ds["Te_detected"], hs_t, tp_t),
+    )
+    ds.attrs.update(
+        scheme=scheme, forecast=forecast, update_interval_s=float(update_interval_s)
+    )
+    if test is not None:
+        ds.attrs["test"] = str(test)
+    logger.info(
+        "%s %s: objective %.4g with %s",
+        scheme.upper(),
+        test or "",
+        float(ds["detection_objective"]),
+        p,
+    )
+    return ds
+
+
+def best_parameters(best, scheme):
+    """P1..P4 of a GA result (``ga/{problem}/best.nc``) for a scheme.
+
+    Parameters
+    ----------
+    best : xarray.Dataset
+        With ``ga_best_genes`` on ``gene``.
+    scheme : {"pssc", "cssc", "fssc"}
+        The scheme to evaluate; its parameters must be genes of the result (PSSC takes the
+        P1 of a CSSC result).
+
+    Returns
+    -------
+    dict
+    """
+    genes = dict(
+        zip(
+            best["gene"].values.tolist(),
+            best["ga_best_genes"].values.tolist(),
+            strict=True,
+        )
+    )
+    missing = [k for k in SCHEMES[_check_scheme(scheme)] if k not in genes]
+    if missing:
+        raise ValueError(
+            f"GA result has genes {list(genes)}; {scheme} needs {missing} too"
+        )
+    return {k: genes[k] for k in SCHEMES[scheme]}
+
+
+def table3(datasets):
+    """Table 3 of the study from detection datasets.
+
+    Parameters
+    ----------
+    datasets : iterable of xarray.Dataset
+        :func:`detection_dataset` outputs (attributes ``scheme`` and ``test``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``scheme, test, P1, P2, P3, P4, Obj`` (NaN = not a parameter of the scheme).
+    """
+    rows = []
+    for ds in datasets:
+        rows.append(
+            {
+                "scheme": ds.attrs["scheme"].upper(),
+                "test": ds.attrs.get("test", ""),
+                **{k: float(ds[k]) for k in SCHEMES["fssc"]},
+                "Obj": float(ds["detection_objective"]),
+            }
+        )
+    return pd.DataFrame(rows, columns=["scheme", "test", "P1", "P2", "P3", "P4", "Obj"])
+
+
+def run_detection(
+    train_path,
+    best_path,
+    output,
+    *,
+    scheme,
+    test,
+    update_interval_s,
+    forecast="designed",
+    min_waves=3,
+    provenance=None,
+):
+    """Workflow entry: evaluate a scheme with a GA result's best parameters and write it.
+
+    Parameters
+    ----------
+    train_path, best_path, output : path-like
+        Test train, ``ga/{problem}/best.nc``, and the ``detection/{scheme}_{test}.nc`` to
+        write.
+    scheme, test, update_interval_s, forecast, min_waves
+        See :func:`detection_dataset`.
+    provenance : Mapping, optional
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+
+    train = read_dataset(train_path, required=["Wave1Elev", "Hs_target", "Tp_target"])
+    best = read_dataset(best_path, required=["ga_best_genes"])
+    ds = detection_dataset(
+        train,
+        best_parameters(best, scheme),
+        scheme=scheme,
+        update_interval_s=update_interval_s,
+        forecast=forecast,
+        min_waves=min_waves,
+        test=test,
+    )
+    ds.attrs["ga_result"] = str(best_path)
+    write_dataset(ds, output, provenance=provenance)
+    return ds
