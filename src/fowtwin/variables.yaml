@@ -14,6 +14,7 @@ duration: {units: "1", long_name: record-length label}
 record_length: {units: s, long_name: length of the analysed leading part of a record}
 controller: {units: "1", long_name: TMD controller name}
 tmd: {units: "1", long_name: tuned-mass-damper number}
+schedule_time: {units: s, long_name: TMD schedule switch instant (each row holds from then on)}
 generation: {units: "1", long_name: genetic-algorithm generation}
 individual: {units: "1", long_name: genetic-algorithm individual}
 gene: {units: "1", long_name: genetic-algorithm gene name}

@@ -179,3 +179,148 @@ class Case:
             h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
         h.update(f"{self.fidelity}|{self.dt!r}|{self.tmax!r}".encode())
         return h.hexdigest()[:16]
+
+
+# --- Case files and engine resolution (used by workflow/rules/runs.smk) -----------
+
+#: Dimension of the schedule's switch instants in a case file (elevation: ``time``).
+SCHEDULE_TIME = "schedule_time"
+
+
+def case_to_dataset(case):
+    """A :class:`Case` as a Dataset for ``results/cases/{case}.nc``.
+
+    Layout: ``Wave1Elev`` [m] on ``time`` [s]; ``stiffness`` [N m-1] and ``damping``
+    [N s m-1] on (``schedule_time`` [s], ``tmd``); attrs ``fidelity``, ``dt`` [s],
+    ``duration`` [s] (absent = the record length), ``case_name`` and ``case_id`` (a check
+    on reading).
+
+    Parameters
+    ----------
+    case : Case
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    sched = case.schedule.rename({"time": SCHEDULE_TIME})
+    ds = xr.Dataset(
+        {
+            "Wave1Elev": ("time", np.asarray(case.elevation.values, dtype=float)),
+            "stiffness": ((SCHEDULE_TIME, "tmd"), sched["stiffness"].values),
+            "damping": ((SCHEDULE_TIME, "tmd"), sched["damping"].values),
+        },
+        coords={
+            "time": np.asarray(case.elevation["time"].values, dtype=float),
+            SCHEDULE_TIME: sched[SCHEDULE_TIME].values,
+            "tmd": sched["tmd"].values,
+        },
+    )
+    ds.attrs.update(
+        fidelity=case.fidelity,
+        dt=float(case.dt),
+        case_name=case.name,
+        case_id=case.case_id,
+    )
+    if case.duration is not None:
+        ds.attrs["duration"] = float(case.duration)
+    return ds
+
+
+def case_from_dataset(ds):
+    """The :class:`Case` stored by :func:`case_to_dataset`.
+
+    Raises
+    ------
+    ValueError
+        If a variable or attribute is missing, or the stored ``case_id`` does not match the
+        data (the file was edited or corrupted).
+    """
+    names = ("Wave1Elev", "stiffness", "damping")
+    missing = [v for v in names if v not in ds.variables]
+    missing += [a for a in ("fidelity", "dt") if a not in ds.attrs]
+    if missing:
+        raise ValueError(
+            f"case dataset lacks {missing} (write it with case_to_dataset)"
+        )
+    schedule = make_schedule(
+        ds[SCHEDULE_TIME].values,
+        ds["stiffness"].transpose(SCHEDULE_TIME, "tmd").sel(tmd=list(TMDS)).values,
+        ds["damping"].transpose(SCHEDULE_TIME, "tmd").sel(tmd=list(TMDS)).values,
+    )
+    elevation = xr.DataArray(
+        ds["Wave1Elev"].values,
+        coords={"time": ds["time"].values},
+        dims="time",
+        name="Wave1Elev",
+    )
+    duration = ds.attrs.get("duration")
+    case = Case(
+        elevation,
+        schedule,
+        fidelity=str(ds.attrs["fidelity"]),
+        dt=float(ds.attrs["dt"]),
+        duration=None if duration is None else float(duration),
+        name=str(ds.attrs.get("case_name", "case")),
+    )
+    stored = ds.attrs.get("case_id")
+    if stored is not None and stored != case.case_id:
+        raise ValueError(
+            f"case dataset says case_id {stored!r} but its data hash to "
+            f"{case.case_id!r}"
+        )
+    return case
+
+
+def resolve_engine(name, executable=None):
+    """The engine that will run: ``auto`` becomes ``openfast`` or, with a warning, ``surrogate``.
+
+    Parameters
+    ----------
+    name : {"surrogate", "openfast", "auto"}
+        ``engine.name`` of the config.
+    executable : str, optional
+        ``engine.openfast.executable`` (``None`` = ``$FOWTWIN_OPENFAST`` or ``openfast`` on
+        ``PATH``).
+
+    Returns
+    -------
+    str
+        A key of :data:`ENGINES`.
+
+    Raises
+    ------
+    KeyError
+        For an unknown name.
+    fowtwin.errors.EngineError
+        For ``openfast`` when no executable is found.
+    """
+    import logging
+
+    from fowtwin.engines.openfast_run import find_executable
+
+    log = logging.getLogger(__name__)
+    if name == "auto":
+        exe = find_executable(executable)
+        if exe is None:
+            log.warning(
+                "engine.name 'auto': no OpenFAST executable found "
+                "(engine.openfast.executable = %r); using the surrogate. "
+                "Set engine.name: surrogate to silence this.",
+                executable,
+            )
+            return "surrogate"
+        log.info("engine.name 'auto': using OpenFAST at %s", exe)
+        return "openfast"
+    if name not in ENGINES:
+        raise KeyError(
+            f"unknown engine {name!r}; known engines: {sorted(ENGINES)} or 'auto'"
+        )
+    if name == "openfast":
+        from fowtwin.engines.openfast import require_executable
+
+        require_executable(executable)
+    return name
+
+
+__all__ += ["SCHEDULE_TIME", "case_from_dataset", "case_to_dataset", "resolve_engine"]
