@@ -54,11 +54,15 @@ def base_deck_dir(deck_dir=None):
     else:
         folder = Path(deck_dir).expanduser()
     if not folder.is_dir():
-        raise DeckError(f"base deck folder {str(folder)!r} does not exist or is not a folder")
+        raise DeckError(
+            f"base deck folder {str(folder)!r} does not exist or is not a folder"
+        )
     try:
         fst = sorted(folder.glob("*.fst"))
     except PermissionError as err:
-        raise DeckError(f"base deck folder {str(folder)!r} cannot be read: {err}") from err
+        raise DeckError(
+            f"base deck folder {str(folder)!r} cannot be read: {err}"
+        ) from err
     if len(fst) != 1:
         raise DeckError(
             f"base deck folder {str(folder)!r} must hold exactly one .fst file, found "
@@ -84,7 +88,9 @@ def rosco_discon_library():
     try:
         dist = importlib.metadata.distribution("rosco")
     except importlib.metadata.PackageNotFoundError as err:
-        raise DeckError("the 'rosco' package is not installed (pip install rosco)") from err
+        raise DeckError(
+            "the 'rosco' package is not installed (pip install rosco)"
+        ) from err
     for f in dist.files or ():
         name = Path(str(f)).name
         if name.startswith("libdiscon") and name.endswith((".so", ".dylib", ".dll")):

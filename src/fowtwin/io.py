@@ -40,6 +40,7 @@ __all__ = [
     "config_sha256",
     "provenance",
     "read_dataset",
+    "read_stack",
     "variable_attrs",
     "write_dataset",
     "write_table",
@@ -158,7 +159,9 @@ def atomic_path(path):
     """
     final = Path(path)
     final.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{final.name}.", suffix=".tmp", dir=final.parent)
+    fd, tmp = tempfile.mkstemp(
+        prefix=f".{final.name}.", suffix=".tmp", dir=final.parent
+    )
     os.close(fd)
     tmp = Path(tmp)
     try:
@@ -280,8 +283,45 @@ def read_dataset(path, *, required: Iterable[str] = (), dims: Iterable[str] = ()
         )
     missing_dims = [d for d in dims if d not in ds.dims]
     if missing_dims:
-        raise DatasetError(f"{path}: missing dimension(s) {missing_dims}; has {dict(ds.sizes)}")
+        raise DatasetError(
+            f"{path}: missing dimension(s) {missing_dims}; has {dict(ds.sizes)}"
+        )
     return ds
+
+
+def read_stack(paths, *, variable, dims):
+    """Read one variable from many files into one DataArray stacked along new dims.
+
+    Parameters
+    ----------
+    paths : Mapping
+        Key tuple (one label per new dim) -> file path.
+    variable : str
+        Variable to read from each file.
+    dims : tuple of str
+        Names of the new dims, in key order.
+
+    Returns
+    -------
+    xarray.DataArray
+        The variable with the new dims first, labels sorted as given.
+    """
+    keys = list(paths)
+    labels = [list(dict.fromkeys(k[i] for k in keys)) for i in range(len(dims))]
+    first = read_dataset(paths[keys[0]], required=[variable])[variable]
+    data = np.empty([len(lab) for lab in labels] + list(first.shape), dtype=first.dtype)
+    for key in keys:
+        arr = read_dataset(paths[key], required=[variable])[variable]
+        if arr.shape != first.shape:
+            raise DatasetError(
+                f"{paths[key]}: {variable} has shape {arr.shape}, expected {first.shape}"
+            )
+        data[tuple(lab.index(k) for lab, k in zip(labels, key, strict=True))] = (
+            arr.values
+        )
+    coords = {d: lab for d, lab in zip(dims, labels, strict=True)}
+    coords.update({d: first[d].values for d in first.dims if d in first.coords})
+    return xr.DataArray(data, dims=(*dims, *first.dims), coords=coords, name=variable)
 
 
 def write_table(df, csv_path, *, md_path=None, float_format="%.4g"):
@@ -309,7 +349,9 @@ def write_table(df, csv_path, *, md_path=None, float_format="%.4g"):
         lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
         for row in df.itertuples(index=False):
             cells = [
-                (float_format % v) if isinstance(v, float) and np.isfinite(v) else str(v)
+                (float_format % v)
+                if isinstance(v, float) and np.isfinite(v)
+                else str(v)
                 for v in row
             ]
             lines.append("| " + " | ".join(cells) + " |")

@@ -27,7 +27,9 @@ def script_logger(log_path, *, name="fowtwin", level=logging.INFO):
     stream = open(path, "a", buffering=1, encoding="utf-8")  # noqa: SIM115 (lives as long as the job)
     sys.stderr = stream
     handler = logging.StreamHandler(stream)
-    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    handler.setFormatter(
+        logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s")
+    )
     root = logging.getLogger()
     root.handlers[:] = [handler]
     root.setLevel(level)

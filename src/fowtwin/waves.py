@@ -19,7 +19,6 @@ import zlib
 
 import numpy as np
 import xarray as xr
-from scipy import signal
 
 from fowtwin.constants import GRAVITY
 
@@ -210,8 +209,15 @@ def synthesis_components(
     )
 
 
-def synthesize(components, time, *, chunk=8192):
+def synthesize(components, time, *, chunk=4096):
     """Wave elevation η(t) = Σ a_i cos(2π f_i t + φ_i) of harmonic components.
+
+    For a uniform time grid the sum is evaluated block by block as
+    Re[E_k · (a ⊙ exp(i(ω t_b + φ)))], with E_k = exp(iω k Δt) tabulated once for the
+    offsets k of one block and t_b the block's first time: one complex matrix-vector product
+    per block instead of a cosine per sample and component. Blocks start at multiples of
+    ``chunk`` samples, so a record is exactly the prefix of any longer record of the same
+    components. Non-uniform times fall back to the direct sum.
 
     Parameters
     ----------
@@ -220,7 +226,7 @@ def synthesize(components, time, *, chunk=8192):
     time : array-like
         Sample times. [s]
     chunk : int
-        Samples evaluated per block (bounds memory to chunk × components). [-]
+        Samples per block (bounds memory to chunk × components). [-]
 
     Returns
     -------
@@ -233,9 +239,21 @@ def synthesize(components, time, *, chunk=8192):
     ph = components["component_phase"].values
     w = 2 * np.pi * f
     eta = np.empty_like(t)
-    for i in range(0, t.size, chunk):
-        tt = t[i : i + chunk]
-        eta[i : i + chunk] = np.cos(np.outer(tt, w) + ph) @ a
+    dt = t[1] - t[0] if t.size > 1 else 0.0
+    uniform = t.size > 1 and np.allclose(
+        np.diff(t), dt, rtol=0, atol=1e-9 * max(1.0, dt)
+    )
+    if uniform:
+        k = np.arange(min(chunk, t.size))
+        rot = np.exp(1j * np.outer(k * dt, w))
+        for i in range(0, t.size, chunk):
+            n = min(chunk, t.size - i)
+            base = a * np.exp(1j * (w * (t[0] + i * dt) + ph))
+            eta[i : i + n] = (rot[:n] @ base).real
+    else:
+        for i in range(0, t.size, chunk):
+            tt = t[i : i + chunk]
+            eta[i : i + chunk] = np.cos(np.outer(tt, w) + ph) @ a
     return xr.DataArray(eta, coords={"time": t}, dims="time", name="Wave1Elev")
 
 
@@ -298,6 +316,7 @@ def sea_state_train(
     ds = comps.assign(Wave1Elev=synthesize(comps, time))
     ds["f_low_used"] = f_low
     ds["f_high_used"] = f_high
+    ds.attrs.update(sea_state=str(sea_state), seed=int(seed), dt=float(dt))
     return ds
 
 
@@ -403,6 +422,8 @@ def spectral_estimate(elevation, dt, *, segment_s=600.0):
     tuple of numpy.ndarray
         ``(frequency [Hz], variance density [m2 s])``.
     """
+    from scipy import signal  # deferred: scipy.signal costs ~0.7 s to import
+
     x = np.asarray(elevation, dtype=float)
     nper = min(x.shape[-1], int(round(segment_s / dt)))
     return signal.welch(
@@ -729,3 +750,73 @@ def significant_wave_statistics(height, period, weights=None):
             total[..., 0] > 0, np.max(np.where(w > 0, h, -np.inf), -1), np.nan
         )
     return h13, t13, hmax
+
+
+def convergence_dataset(
+    records,
+    f_low,
+    f_high,
+    *,
+    dt,
+    lengths_s,
+    short_s,
+    segment_s=600.0,
+    labels=("1h", "3h"),
+):
+    """Duration check of the study (eq. 2, figs 1-3) for records of several sea states/seeds.
+
+    Parameters
+    ----------
+    records : xarray.DataArray
+        Reference records ``Wave1Elev`` on dims (``sea_state``, ``seed``, ``time``). [m]
+    f_low, f_high : xarray.DataArray
+        Integration band per ``sea_state``. [Hz]
+    dt : float
+        Sample step. [s]
+    lengths_s : array-like
+        Leading-record lengths t of e(t). [s]
+    short_s : float
+        Length of the short record compared with the whole one (1 h). [s]
+    segment_s : float
+        Welch segment length. [s]
+    labels : tuple of str
+        ``duration`` labels of the short and the whole record.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``relative_error`` (sea_state, seed, record_length) [-]; ``Hs_estimated`` = 4 sqrt(m0)
+        in the band [m] and ``Tp_estimated`` (peak of the smoothed Welch estimate) [s] on
+        (sea_state, seed, duration).
+    """
+    rec = records.transpose("sea_state", "seed", "time")
+    x = rec.values
+    n_short = int(round(short_s / dt))
+    err = np.empty((x.shape[0], x.shape[1], len(lengths_s)))
+    hs = np.empty((x.shape[0], x.shape[1], 2))
+    tp = np.empty_like(hs)
+    for i, ss in enumerate(rec["sea_state"].values):
+        lo = float(f_low.sel(sea_state=ss))
+        hi = float(f_high.sel(sea_state=ss))
+        err[i] = duration_convergence(
+            x[i], dt, lo, hi, lengths_s=lengths_s, segment_s=segment_s
+        )
+        for j, part in enumerate((x[i, :, :n_short], x[i])):
+            f, s = spectral_estimate(part, dt, segment_s=segment_s)
+            hs[i, :, j] = 4.0 * np.sqrt(band_moment(f, s, lo, hi))
+            tp[i, :, j] = peak_period(f, s)
+    coords = {
+        "sea_state": rec["sea_state"].values,
+        "seed": rec["seed"].values,
+        "record_length": np.asarray(lengths_s, dtype=float),
+        "duration": list(labels),
+    }
+    logger.info("duration convergence for %d sea states x %d seeds", *x.shape[:2])
+    return xr.Dataset(
+        {
+            "relative_error": (("sea_state", "seed", "record_length"), err),
+            "Hs_estimated": (("sea_state", "seed", "duration"), hs),
+            "Tp_estimated": (("sea_state", "seed", "duration"), tp),
+        },
+        coords=coords,
+    )

@@ -1,0 +1,106 @@
+"""Config validation: schema + cross-field checks reject bad input, naming the key."""
+
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from fowtwin.config import load_config, validate_config
+from fowtwin.errors import ConfigError
+
+
+def test_shipped_configs_are_valid(repo):
+    cfg = load_config(repo / "config" / "config.yaml")
+    assert cfg["waves"]["n_components"] == 500
+    tiny = load_config(repo / "config" / "config.yaml", repo / "config" / "test.yaml")
+    assert tiny["waves"]["durations"]["3h"] < cfg["waves"]["durations"]["3h"]
+
+
+def test_defaults_are_filled(base_config):
+    del base_config["waves"]
+    cfg = validate_config(base_config)
+    assert cfg["waves"]["dt"] == 0.1 and cfg["waves"]["cutoff"] == "table"
+
+
+def _set(cfg, dotted, value):
+    *head, last = dotted.split(".")
+    node = cfg
+    for k in head:
+        node = node[int(k)] if isinstance(node, list) else node[k]
+    if value is _DELETE:
+        del node[last]
+    else:
+        node[last] = value
+
+
+_DELETE = object()
+
+# (dotted key to change, new value, text the message must contain)
+MALFORMED = [
+    ("sea_states.SS1.Hs", -1.0, "sea_states.SS1.Hs"),
+    ("sea_states.SS2.Hs", 0.0, "sea_states.SS2.Hs"),
+    ("sea_states.SS3.Tp", 0.0, "sea_states.SS3.Tp"),
+    ("sea_states.SS1.gamma", 0.5, "sea_states.SS1.gamma"),
+    ("sea_states.SS1.f_low", 0.4, "sea_states.SS1.f_low"),
+    ("sea_states.SS4.Hs", "big", "sea_states.SS4.Hs"),
+    ("sea_states.SS1.colour", "blue", "sea_states.SS1.colour"),
+    ("waves.typo", 1, "waves.typo"),
+    ("toplevel_typo", 1, "toplevel_typo"),
+    ("tests.gradual.sequence", ["SS1", "SS9"], "tests.gradual.sequence.1", "'SS9'"),
+    ("tests.storm.sequence", ["SS1", "SS1"], "tests.storm.sequence"),
+    ("tests.storm.block_s", [100, 200, 300], "tests.storm.block_s"),
+    ("tests.gradual.ramp_s", 5000, "tests.gradual.ramp_s"),
+    ("tests.gradual.block_s", 3600.05, "tests.gradual.block_s"),
+    ("waves.durations.1h", 3600.05, "waves.durations.1h"),
+    ("waves.dt", -0.1, "waves.dt"),
+    ("waves.cutoff", "magic", "waves.cutoff"),
+    ("waves.seeds", [1, 1], "waves.seeds"),
+    ("sea_states.SS1.Tp", 30.0, "sea_states.SS1.Tp"),  # 1/Tp outside the band
+    ("sea_states.SS2.f_high", _DELETE, "f_high"),
+    ("engine.name", "ansys", "engine.name"),
+    ("tmd.mass", -5.0, "tmd.mass"),
+]
+
+
+@pytest.mark.parametrize("case", MALFORMED, ids=[m[0] for m in MALFORMED])
+def test_malformed_config_rejected_naming_key(base_config, case):
+    key, value, expected, *value_text = case
+    _set(base_config, key, value)
+    with pytest.raises(ConfigError, match="invalid configuration") as info:
+        validate_config(base_config)
+    message = str(info.value)
+    assert expected in message
+    if (
+        value is not _DELETE
+    ):  # the message shows the bad value (or says the key is unknown)
+        shown = value_text[0] if value_text else repr(value)
+        assert shown in message or "unknown key" in message
+
+
+@pytest.mark.slow
+def test_snakemake_rejects_bad_config_before_any_job(repo, tmp_path, base_config):
+    base_config["sea_states"]["SS1"]["Hs"] = -3.0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(base_config))
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "snakemake",
+            "-s",
+            str(repo / "Snakefile"),
+            "-d",
+            str(tmp_path / "wd"),
+            "--configfile",
+            str(bad),
+            "--cores",
+            "1",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode != 0
+    assert "sea_states.SS1.Hs" in proc.stdout + proc.stderr
+    assert not (tmp_path / "wd" / "results").exists()

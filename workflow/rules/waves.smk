@@ -1,0 +1,108 @@
+# Wave stage (paper: Table 1, eqs 1-2, figs 1-4): spectra, block trains per seed, duration
+# convergence, sea-state-varying test trains.
+
+
+rule spectra:
+    output:
+        spectra="results/waves/spectra.nc",
+    log:
+        "logs/waves/spectra.log",
+    params:
+        sea_states=config["sea_states"],
+        spectrum={
+            "df": config["waves"]["spectrum_df"],
+            "alpha": config["waves"]["alpha"],
+            "cutoff_fraction": config["waves"]["cutoff_fraction"],
+        },
+        provenance=prov("waves", "sea_states"),
+    script:
+        "../../scripts/waves_spectra.py"
+
+
+rule synthesize_wave_train:
+    output:
+        train="results/waves/trains/{sea_state}_seed{seed}_{duration}.nc",
+    log:
+        "logs/waves/synthesize_wave_train/{sea_state}_seed{seed}_{duration}.log",
+    params:
+        spec=lambda w: config["sea_states"][w.sea_state],
+        duration=lambda w: config["waves"]["durations"][w.duration],
+        synthesis=synthesis(),
+        provenance=lambda w: prov("waves", "sea_states"),
+    script:
+        "../../scripts/waves_train.py"
+
+
+rule duration_convergence:
+    input:
+        spectra="results/waves/spectra.nc",
+        trains=list(reference_trains().values()),
+    output:
+        convergence="results/waves/duration_convergence.nc",
+    log:
+        "logs/waves/duration_convergence.log",
+    params:
+        train_keys=list(reference_trains()),
+        convergence={
+            "dt": config["waves"]["dt"],
+            "short_s": config["waves"]["durations"]["1h"],
+            "segment_s": config["waves"]["welch_segment_s"],
+            "lengths_s": [
+                config["waves"]["convergence_step_s"] * (i + 1)
+                for i in range(
+                    int(
+                        config["waves"]["durations"]["3h"]
+                        // config["waves"]["convergence_step_s"]
+                    )
+                )
+            ],
+        },
+        provenance=prov("waves", "sea_states"),
+    script:
+        "../../scripts/waves_convergence.py"
+
+
+rule test_train:
+    output:
+        test="results/waves/test_{test}.nc",
+    log:
+        "logs/waves/test_train/{test}.log",
+    params:
+        test=lambda w: config["tests"][w.test],
+        sea_states=config["sea_states"],
+        synthesis=synthesis(),
+        provenance=prov("waves", "sea_states", "tests"),
+    script:
+        "../../scripts/waves_test.py"
+
+
+rule wave_figures:
+    input:
+        spectra="results/waves/spectra.nc",
+        convergence="results/waves/duration_convergence.nc",
+        tests=expand("results/waves/test_{test}.nc", test=config["tests"]),
+    output:
+        fig01="results/figures/fig01_duration_error.png",
+        fig02="results/figures/fig02_hs_1h_3h.png",
+        fig03="results/figures/fig03_tp_1h_3h.png",
+        fig04="results/figures/fig04_test_design.png",
+    log:
+        "logs/waves/wave_figures.log",
+    params:
+        tests=list(config["tests"]),
+    script:
+        "../../scripts/waves_figures.py"
+
+
+rule waves:
+    input:
+        rules.spectra.output,
+        expand(
+            "results/waves/trains/{sea_state}_seed{seed}_{duration}.nc",
+            sea_state=config["sea_states"],
+            seed=config["waves"]["seeds"],
+            duration=config["waves"]["durations"],
+        ),
+        rules.duration_convergence.output,
+        expand("results/waves/test_{test}.nc", test=config["tests"]),
+        rules.wave_figures.output,
