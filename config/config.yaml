@@ -41,6 +41,19 @@ tests:
 engine:
   name: surrogate            # surrogate | openfast | auto
   deck_dir: null             # base deck folder; null = rosco's IEA-15-240-RWT-UMaineSemi deck
+  openfast:                  # OpenFAST engine (used when name is openfast, or auto finds one)
+    executable: null         # path or command; null = $FOWTWIN_OPENFAST, else `openfast` on PATH
+    timeout_s: 7200          # wall-clock limit of one run [s]; the run is killed after it
+    retries: 1               # Snakemake retries of a failed run job
+    full: {dt: 0.025}        # 'full' fidelity: the deck's DOFs, glue step DT [s]
+    simplified: {dt: 0.05}   # 'simplified': larger DT [s], fewer outputs and DOFs (paper)
+    second_order: true       # HydroDyn second-order difference-frequency loads (full QTF)
+    wind: false              # false = waves only (basin test); true = deck's 15 m/s + AeroDyn
+    output_format: binary    # binary (float64 .outb) | compressed (16-bit .outb) | text (.out)
+    wave_low_cutoff: 0.0     # SeaState WvLowCOff on the supplied elevation [rad/s]
+    wave_high_cutoff: null   # SeaState WvHiCOff [rad/s]; null = Nyquist pi/WaveDT
+    keep_outputs: true       # false: keep only log, summary and harvested result per case
+    max_mean_heave_m: 5.0    # reject a run whose mean heave exceeds this magnitude [m]
 
 # --- Hull TMDs ------------------------------------------------------------------------------
 tmd:

@@ -294,8 +294,82 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: settings of the OpenFAST engine
-        properties: {}
+        description: settings of the OpenFAST engine (fowtwin.engines.openfast.simulate options)
+        properties:
+          executable:
+            type: [string, "null"]
+            default: null
+            description: >
+              OpenFAST executable, a path or a command on PATH; null = $FOWTWIN_OPENFAST if
+              set, else 'openfast' on PATH
+          timeout_s:
+            type: number
+            exclusiveMinimum: 0
+            default: 7200
+            description: wall-clock limit of one OpenFAST run [s], > 0; the run is killed after it
+          retries:
+            type: integer
+            minimum: 0
+            maximum: 10
+            default: 1
+            description: Snakemake retries of a failed run job [-], 0 to 10
+          full:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: settings of fidelity 'full' (the base deck's DOFs and outputs)
+            properties:
+              dt:
+                type: number
+                exclusiveMinimum: 0
+                maximum: 0.1
+                default: 0.025
+                description: glue-code integration step DT [s], (0, 0.1]; the case output step must be a whole multiple
+          simplified:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: >
+              settings of fidelity 'simplified' (larger DT, only fowtwin's channels, blade,
+              drivetrain, yaw, tower, sway, roll and yaw DOFs off; openfast_templates/simplified.yaml)
+            properties:
+              dt:
+                type: number
+                exclusiveMinimum: 0
+                maximum: 0.1
+                default: 0.05
+                description: glue-code integration step DT [s], (0, 0.1]; the case output step must be a whole multiple
+          second_order:
+            type: boolean
+            default: true
+            description: HydroDyn second-order difference-frequency wave loads (full QTF, DiffQTF 12) on/off
+          wind:
+            type: boolean
+            default: false
+            description: keep the base deck's aerodynamics and steady 15 m/s wind; false = waves only (basin test)
+          output_format:
+            enum: [binary, compressed, text]
+            default: binary
+            description: OpenFAST output file, float64 .outb (binary), 16-bit .outb (compressed) or .out (text)
+          wave_low_cutoff:
+            type: number
+            minimum: 0
+            default: 0.0
+            description: SeaState WvLowCOff applied to the supplied elevation [rad s-1], >= 0
+          wave_high_cutoff:
+            type: [number, "null"]
+            exclusiveMinimum: 0
+            default: null
+            description: SeaState WvHiCOff [rad s-1], > wave_low_cutoff; null = Nyquist pi/WaveDT
+          keep_outputs:
+            type: boolean
+            default: true
+            description: keep deck and raw output of finished cases; false keeps only log, summary and harvested result
+          max_mean_heave_m:
+            type: number
+            exclusiveMinimum: 0
+            default: 5.0
+            description: a run whose mean PtfmHeave exceeds this magnitude is rejected as unphysical [m], > 0
 
   tmd:
     type: object

@@ -218,6 +218,13 @@ def _check_ga(config):
                 )
 
 
+def _check_openfast(config):
+    """engine.name: openfast needs an executable (fowtwin.engines.openfast)."""
+    from fowtwin.engines.openfast import config_problems
+
+    yield from config_problems(config)
+
+
 #: Cross-field checks run after the schema, in order; each yields error messages. A stage
 #: that adds config keys with relations between them appends its check here.
 CHECKS: list[Callable[[Mapping], object]] = [
@@ -225,6 +232,7 @@ CHECKS: list[Callable[[Mapping], object]] = [
     _check_waves,
     _check_tests,
     _check_ga,
+    _check_openfast,
 ]
 
 
