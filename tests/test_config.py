@@ -104,3 +104,15 @@ def test_snakemake_rejects_bad_config_before_any_job(repo, tmp_path, base_config
     assert proc.returncode != 0
     assert "sea_states.SS1.Hs" in proc.stdout + proc.stderr
     assert not (tmp_path / "wd" / "results").exists()
+
+
+def test_cli_check_config(repo, tmp_path, capsys, base_config):
+    from fowtwin.cli import main
+
+    assert main(["check-config", str(repo / "config" / "config.yaml")]) == 0
+    assert "config OK" in capsys.readouterr().out
+    base_config["waves"]["dt"] = 0
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(base_config))
+    assert main(["check-config", str(bad)]) == 2
+    assert "waves.dt" in capsys.readouterr().err
