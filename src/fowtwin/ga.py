@@ -72,6 +72,7 @@ __all__ = [
     "best_dataset",
     "chain_generations",
     "checkpoint_path",
+    "final_checkpoint",
     "initialize",
     "load_checkpoint",
     "pending_genes",
@@ -82,6 +83,7 @@ __all__ = [
     "save_checkpoint",
     "state_from_dataset",
     "state_to_dataset",
+    "step_inputs",
     "tell",
     "write_best",
 ]
@@ -690,10 +692,6 @@ def _copy_logbook(logbook):
 # --- checkpoints ------------------------------------------------------------------------------
 
 
-def _attrs(units, long_name):
-    return {"units": units, "long_name": long_name}
-
-
 def state_to_dataset(state):
     """The state as an ``xarray.Dataset`` (lossless; see :func:`state_from_dataset`).
 
@@ -1032,6 +1030,64 @@ def write_best(checkpoint, output, *, provenance=None):
     return state
 
 
+def step_inputs(problems, name, generation, *, root="results/ga"):
+    """Inputs of the workflow step that writes checkpoint ``generation`` of ``name``.
+
+    Parameters
+    ----------
+    problems : Mapping
+        Problem name -> entry with ``problem`` (settings incl. ``gens_per_step``) and
+        ``inputs`` (named evaluator input files).
+    name : str
+        Problem name.
+    generation : int
+        Generation of the checkpoint to write.
+    root : str
+        Folder of the checkpoint chains.
+
+    Returns
+    -------
+    dict
+        The evaluator inputs plus ``checkpoint`` (the previous checkpoint), except for
+        generation 0.
+
+    Raises
+    ------
+    KeyError
+        If the problem is not defined (the message lists the defined ones).
+    ValueError
+        If ``generation`` is beyond the problem's generations.
+    """
+    entry = _entry(problems, name)
+    settings = entry["problem"]
+    if not 0 <= generation <= settings["generations"]:
+        raise ValueError(
+            f"GA problem {name!r} has {settings['generations']} generations; no checkpoint "
+            f"gen{generation:03d}"
+        )
+    out = dict(entry.get("inputs", {}))
+    prev = previous_generation(generation, settings.get("gens_per_step", 10))
+    if prev is not None:
+        out["checkpoint"] = checkpoint_path(name, prev, root=root)
+    return out
+
+
+def final_checkpoint(problems, name, *, root="results/ga"):
+    """Path of the last checkpoint of a problem (input of ``best.nc``). (str)"""
+    return checkpoint_path(
+        name, _entry(problems, name)["problem"]["generations"], root=root
+    )
+
+
+def _entry(problems, name):
+    try:
+        return problems[name]
+    except KeyError:
+        raise KeyError(
+            f"GA problem {name!r} is not defined; defined problems: {sorted(problems)}"
+        ) from None
+
+
 def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
     """Merge gene bounds, shared GA settings and a generation count into one mapping.
 
@@ -1049,6 +1105,9 @@ def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
         Input of :meth:`Problem.from_mapping`.
     """
     out = {k: v for k, v in dict(settings).items() if v is not None}
-    out["genes"] = {k: list(v) for k, v in dict(genes).items()}
+    out["genes"] = {
+        k: dict(v) if isinstance(v, Mapping) else list(v)
+        for k, v in dict(genes).items()
+    }
     out["generations"] = int(generations)
     return out

@@ -1,0 +1,11 @@
+"""Snakemake script: results/ga/{problem}/best.nc from the problem's last checkpoint."""
+
+from fowtwin.ga import write_best
+from fowtwin.logs import script_logger
+
+script_logger(snakemake.log[0])
+write_best(
+    snakemake.input.checkpoint,
+    snakemake.output.best,
+    provenance=snakemake.params.provenance,
+)

@@ -1,0 +1,147 @@
+# Sea-state detection stage (paper: "SS detection scheme and optimization", eqs 3-7,
+# Tables 2-3, figs 5-6): GA-tuned CSSC/FSSC detectors per test, PSSC with the CSSC's P1,
+# Table 3, fig 6 and one GA convergence figure per problem.
+#
+# Generic GA chain (fowtwin.ga): GA_PROBLEMS maps a problem name to its settings, evaluator
+# factory ("module:function"), named input files and evaluator options. Any later stage adds
+# its problems with GA_PROBLEMS.update({...}) and gets results/ga/{problem}/gen{g}.nc ->
+# best.nc from the rules ga_step / ga_best below, with no new rules.
+from fowtwin.detection import ga_problem as detection_ga_problem
+from fowtwin.ga import final_checkpoint, step_inputs
+
+GA_PROBLEMS = {}
+GA_PROBLEMS.update(
+    {
+        f"detection_{scheme}_{test}": {
+            **detection_ga_problem(
+                scheme,
+                f"results/waves/test_{test}.nc",
+                genes=spec["genes"],
+                generations=spec["generations"],
+                ga_settings=config["detection"]["ga"],
+                update_interval_s=config["detection"]["update_interval_s"],
+                min_waves=config["detection"]["min_waves"],
+                forecast=config["detection"]["forecast"],
+            ),
+            "provenance": prov("detection", "tests", "sea_states", "waves"),
+        }
+        for scheme, spec in config["detection"]["schemes"].items()
+        for test in config["tests"]
+    }
+)
+DETECTION_SCHEMES = [*config["detection"]["schemes"], "pssc"]
+FIG06_TEST = "gradual" if "gradual" in config["tests"] else next(iter(config["tests"]))
+
+
+rule ga_step:
+    input:
+        unpack(lambda w: step_inputs(GA_PROBLEMS, w.problem, int(w.g))),
+    output:
+        checkpoint="results/ga/{problem}/gen{g}.nc",
+    log:
+        "logs/ga/ga_step/{problem}/gen{g}.log",
+    wildcard_constraints:
+        problem=r"[A-Za-z0-9_]+",
+        g=r"\d{3}",
+    params:
+        name=lambda w: w.problem,
+        problem=lambda w: GA_PROBLEMS[w.problem]["problem"],
+        evaluator=lambda w: GA_PROBLEMS[w.problem]["evaluator"],
+        options=lambda w: GA_PROBLEMS[w.problem]["options"],
+        generation=lambda w: int(w.g),
+        provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
+    script:
+        "../../scripts/ga_step.py"
+
+
+rule ga_best:
+    input:
+        checkpoint=lambda w: final_checkpoint(GA_PROBLEMS, w.problem),
+    output:
+        best="results/ga/{problem}/best.nc",
+    log:
+        "logs/ga/ga_best/{problem}.log",
+    wildcard_constraints:
+        problem=r"[A-Za-z0-9_]+",
+    params:
+        provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
+    script:
+        "../../scripts/ga_best.py"
+
+
+rule ga_figure:
+    input:
+        best="results/ga/{problem}/best.nc",
+    output:
+        figure="results/figures/ga_{problem}.png",
+    log:
+        "logs/ga/ga_figure/{problem}.log",
+    wildcard_constraints:
+        problem=r"[A-Za-z0-9_]+",
+    script:
+        "../../scripts/ga_figure.py"
+
+
+rule detect_sea_state:
+    input:
+        train="results/waves/test_{test}.nc",
+        best=lambda w: "results/ga/detection_{}_{}/best.nc".format(
+            "cssc" if w.scheme == "pssc" else w.scheme, w.test
+        ),
+    output:
+        detection="results/detection/{scheme}_{test}.nc",
+    log:
+        "logs/detection/detect_sea_state/{scheme}_{test}.log",
+    wildcard_constraints:
+        scheme="pssc|cssc|fssc",
+    params:
+        scheme=lambda w: w.scheme,
+        test=lambda w: w.test,
+        update_interval_s=config["detection"]["update_interval_s"],
+        min_waves=config["detection"]["min_waves"],
+        forecast=config["detection"]["forecast"],
+        provenance=prov("detection", "tests", "sea_states", "waves"),
+    script:
+        "../../scripts/detection_run.py"
+
+
+rule table3_detection:
+    input:
+        detections=expand(
+            "results/detection/{scheme}_{test}.nc",
+            scheme=DETECTION_SCHEMES,
+            test=config["tests"],
+        ),
+    output:
+        csv="results/tables/table3_detection.csv",
+        md="results/tables/table3_detection.md",
+    log:
+        "logs/detection/table3_detection.log",
+    script:
+        "../../scripts/detection_table.py"
+
+
+rule fig06_estimated_period:
+    input:
+        detections=expand(
+            "results/detection/{scheme}_{test}.nc",
+            scheme=DETECTION_SCHEMES,
+            test=FIG06_TEST,
+        ),
+    output:
+        figure="results/figures/fig06_estimated_period.png",
+    log:
+        "logs/detection/fig06_estimated_period.log",
+    script:
+        "../../scripts/detection_figure.py"
+
+
+rule detection:
+    input:
+        rules.table3_detection.output,
+        rules.fig06_estimated_period.output,
+        expand(
+            "results/figures/ga_detection_{scheme}_{test}.png",
+            scheme=config["detection"]["schemes"],
+            test=config["tests"],
+        ),
