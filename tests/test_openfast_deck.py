@@ -269,7 +269,7 @@ def test_generated_deck_gives_back_every_changed_value(scheduled_deck):
         "PtfmSurge", "PtfmHeave", "PtfmPitch", "TwrBsMyt",
     }  # fmt: skip
     assert _outlist(fst.parent / "case_ServoDyn.dat") == {
-        f"SStC{n}_{q}" for n in (1, 2, 3) for q in ("ZQ", "ZQD", "Fzi")
+        f"SStC{n}_{q}" for n in (1, 2, 3) for q in ("ZQ", "ZQD", "Fzi", "Fzl")
     }
     # schedule file: the rows ROSCO reads, relative to the DISCON file
     table = np.loadtxt(fst.parent / str(dis["OL_Filename"]).strip('"'), comments="!")

@@ -41,6 +41,7 @@ UNITS = {
     **{f"SStC{n}_ZQ": "m" for n in (1, 2, 3)},
     **{f"SStC{n}_ZQD": "m/s" for n in (1, 2, 3)},
     **{f"SStC{n}_Fzi": "kN" for n in (1, 2, 3)},
+    **{f"SStC{n}_Fzl": "kN" for n in (1, 2, 3)},
 }
 
 FAKE = r"""#!{python}
@@ -162,9 +163,10 @@ def test_successful_run_is_harvested_in_the_common_schema(
     assert ds["TwrBsMyt"].attrs["units"] == "kN m"
     assert ds["PtfmPitch"].attrs["units"] == "degree"
     assert ds["SStC1_ZQD"].attrs["units"] == "m s-1"
-    # kN -> N for the TMD force
+    # kN -> N for the TMD force, and its static weight (686 t x 9.81 m s-2) added back
     assert ds["SStC1_Fzi"].attrs["units"] == "N"
-    assert ds["SStC1_Fzi"].mean() == pytest.approx(-6.72966e6, rel=1e-4)
+    assert float(ds["SStC1_Fzi"].max()) == pytest.approx(1.0e4, rel=2e-3)  # 10 kN
+    assert abs(float(ds["SStC1_Fzi"].mean())) < 2e3
     assert ds.attrs["engine"] == "openfast" and "fake" in ds.attrs["engine_version"]
     assert ds.attrs["case_id"] == case.case_id and ds.attrs["fidelity"] == fidelity
 

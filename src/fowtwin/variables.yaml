@@ -68,6 +68,9 @@ SStC3_ZQD: {units: m s-1, long_name: stroke velocity of hull TMD 3}
 SStC1_Fzi: {units: N, long_name: vertical force of hull TMD 1 on the platform}
 SStC2_Fzi: {units: N, long_name: vertical force of hull TMD 2 on the platform}
 SStC3_Fzi: {units: N, long_name: vertical force of hull TMD 3 on the platform}
+SStC1_Fzl: {units: N, long_name: force of hull TMD 1 on the platform along its axis (StC local z)}
+SStC2_Fzl: {units: N, long_name: force of hull TMD 2 on the platform along its axis (StC local z)}
+SStC3_Fzl: {units: N, long_name: force of hull TMD 3 on the platform along its axis (StC local z)}
 
 # --- TMD schedules -------------------------------------------------------------------------
 stiffness: {units: N m-1, long_name: TMD spring stiffness}

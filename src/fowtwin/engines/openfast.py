@@ -25,9 +25,11 @@ import time
 from collections.abc import Mapping
 from pathlib import Path
 
+from fowtwin.engines import TMDS
 from fowtwin.engines.openfast_deck import (
     DECK_ROOT,
     DeckSettings,
+    deck_gravity,
     output_channels,
     write_case_deck,
 )
@@ -154,7 +156,11 @@ def simulate(
     -------
     xarray.Dataset
         ``CHANNELS`` (plus ``PtfmSway/Roll/Yaw`` at full fidelity) on ``time`` [s] with the
-        registry's units; attrs ``engine``, ``engine_version``, ``fidelity``, ``case_id``,
+        registry's units, and the TMD forces along the TMD axes ``SStCn_Fzl``.
+        ``SStCn_Fzi`` (global z) and ``SStCn_Fzl`` are OpenFAST's values in N with the TMD's
+        static weight m g added back; ``SStCn_Fzl`` is then exactly the spring-damper force
+        K u + C u' (the surrogate's ``SStCn_Fzi``), while the global ``SStCn_Fzi`` also holds
+        the local x reaction m (g sin(pitch) - a_x) projected on z. Attrs ``engine``, ``engine_version``, ``fidelity``, ``case_id``,
         ``case_name``.
 
     Raises
@@ -220,11 +226,15 @@ def simulate(
         check_log(result, case_id=case_id)
         t0 = time.perf_counter()
         suffix = ".out" if settings.output_format == "text" else ".outb"
+        # OpenFAST's SStCn_Fzi includes the TMD weight carried by the preload (-m g); the
+        # common schema (and the surrogate) gives the spring-damper force K u + C u'
+        weight = settings.tmd_mass * deck_gravity(settings)
         ds = harvest(
             case_dir / f"{DECK_ROOT}{suffix}",
             channels=output_channels(case.fidelity),
             tmax=case.tmax,
             dt_out=case.dt,
+            offsets={f"SStC{n}_F{a}": weight for n in TMDS for a in ("zi", "zl")},
             max_mean_heave_m=float(max_mean_heave_m),
             case_id=case_id,
             log_path=log_path,

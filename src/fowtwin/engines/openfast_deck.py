@@ -48,6 +48,7 @@ __all__ = [
     "TMD_POSITIONS",
     "DeckSettings",
     "ballast_without_tmds",
+    "deck_gravity",
     "elevation_file_rows",
     "output_channels",
     "read_elevation_file",
@@ -91,8 +92,13 @@ _CHANNEL_MODULE = {
     "PtfmPitch": "ElastoDyn",
     "PtfmYaw": "ElastoDyn",
     "TwrBsMyt": "ElastoDyn",
-    **{f"SStC{n}_{q}": "ServoDyn" for n in TMDS for q in ("ZQ", "ZQD", "Fzi")},
+    **{f"SStC{n}_{q}": "ServoDyn" for n in TMDS for q in ("ZQ", "ZQD", "Fzi", "Fzl")},
 }
+
+#: Channels OpenFAST writes beyond CHANNELS at both fidelities: the TMD force along the
+#: TMD's own axis (StC local z), which is exactly K u + C u' - m g, whereas the global
+#: ``SStCn_Fzi`` also holds the projection of the local x reaction m (g sin(pitch) - a_x).
+_TMD_AXIS_CHANNELS = tuple(f"SStC{n}_Fzl" for n in TMDS)
 
 #: Extra channels written at full fidelity (the simplified model writes only CHANNELS).
 _FULL_EXTRA_CHANNELS = ("PtfmSway", "PtfmRoll", "PtfmYaw")
@@ -402,8 +408,13 @@ def schedule_rows(schedule, *, tmax, hold):
 
 
 def output_channels(fidelity):
-    """Channels a case of ``fidelity`` writes (CHANNELS, plus sway/roll/yaw at full fidelity)."""
-    return CHANNELS + (_FULL_EXTRA_CHANNELS if fidelity == "full" else ())
+    """Channels a case of ``fidelity`` writes.
+
+    CHANNELS, the TMD forces along their axes ``SStCn_Fzl``, and at full fidelity also
+    ``PtfmSway``, ``PtfmRoll`` and ``PtfmYaw``.
+    """
+    extra = _FULL_EXTRA_CHANNELS if fidelity == "full" else ()
+    return CHANNELS + _TMD_AXIS_CHANNELS + extra
 
 
 # --- files -----------------------------------------------------------------------------------
@@ -604,6 +615,13 @@ def _base_deck(deck_dir, templates_dir):
             f"{fst}: the ROSCO DISCON file could not be read (is rosco installed?)"
         )
     return reader.fst_vt, stc
+
+
+def deck_gravity(settings=None):
+    """Gravitational acceleration of the base deck's ``.fst`` (``Gravity``). [m s-2]"""
+    settings = settings or DeckSettings()
+    vt, _ = _base_deck(settings.deck_dir, settings.templates_dir)
+    return float(vt["Fst"]["Gravity"])
 
 
 def _apply(vt, overrides, source):

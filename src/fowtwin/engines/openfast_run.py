@@ -14,6 +14,7 @@ import functools
 import logging
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -92,13 +93,20 @@ def _version(path, mtime_ns):
     except (OSError, subprocess.TimeoutExpired) as err:
         raise EngineError(f"cannot run '{path} -v': {err}") from err
     text = (proc.stdout or "") + (proc.stderr or "")
-    lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
-    keep = [ln for ln in lines if "OpenFAST" in ln or "version" in ln.lower()]
-    return " | ".join(keep or lines[:3]) or "unknown"
+    tag = re.search(r"\bOpenFAST-\S+", text)
+    if tag is None:
+        lines = [ln.strip() for ln in text.splitlines() if ln.strip()]
+        return " | ".join(lines[:3]) or "unknown"
+    extra = [
+        m.group(1).strip()
+        for key in ("Compiler", "Precision")
+        if (m := re.search(rf"{key}:\s*(.+)", text))
+    ]
+    return tag.group(0) + (f" ({', '.join(extra)})" if extra else "")
 
 
 def engine_version(executable):
-    """The version text ``openfast -v`` prints (lines naming OpenFAST or a version).
+    """The version ``openfast -v`` prints, e.g. ``OpenFAST-v5.0.0 (GCC version 12.2.0, double)``.
 
     Parameters
     ----------
@@ -285,7 +293,15 @@ def read_output(path):
 
 
 def harvest(
-    path, *, channels, tmax, dt_out, max_mean_heave_m=5.0, case_id=None, log_path=None
+    path,
+    *,
+    channels,
+    tmax,
+    dt_out,
+    offsets=None,
+    max_mean_heave_m=5.0,
+    case_id=None,
+    log_path=None,
 ):
     """Harvest requested channels from an OpenFAST output file into fowtwin's schema.
 
@@ -299,6 +315,9 @@ def harvest(
         Simulated time the run had to reach. [s]
     dt_out : float
         Output step. [s]
+    offsets : dict, optional
+        Constant added to a channel after unit conversion, in the registry's unit (the
+        engine removes the TMDs' static weight from ``SStCn_Fzi`` this way).
     max_mean_heave_m : float
         Largest plausible magnitude of the mean ``PtfmHeave``. [m]
     case_id, log_path : str, optional
@@ -357,7 +376,7 @@ def harvest(
             raise fail(
                 f"channel {name}: cannot convert OpenFAST unit {unit!r} to {target!r}"
             )
-        values = data[:, i] * factor
+        values = data[:, i] * factor + (offsets or {}).get(name, 0.0)
         if not np.all(np.isfinite(values)):
             bad = int(np.sum(~np.isfinite(values)))
             raise fail(f"channel {name} has {bad} NaN/Inf value(s)")

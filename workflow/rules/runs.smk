@@ -1,0 +1,45 @@
+# Runs stage (DESIGN sections 2.6 and 3): one simulation job per case file, with the engine
+# of the config. A later stage requests a simulation by writing results/cases/{case}.nc
+# (fowtwin.engines.case_to_dataset) and depending on results/runs/{case}.nc. OpenFAST case
+# folders live under results/runs/openfast/{case_id}/ (finished ones are reused).
+from fowtwin.engines import resolve_engine
+
+RUN_ENGINE = resolve_engine(
+    config["engine"]["name"], config["engine"]["openfast"]["executable"]
+)
+RUN_OPTIONS = {
+    "surrogate": dict(config["engine"]["surrogate"]),
+    "openfast": {
+        **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
+        "work_dir": "results/runs/openfast",
+        "deck_dir": config["engine"]["deck_dir"],
+        "tmd_mass": config["tmd"]["mass"],
+    },
+}[RUN_ENGINE]
+
+
+rule simulate_case:
+    input:
+        case="results/cases/{case}.nc",
+        model=["results/model/surrogate.nc"] if RUN_ENGINE == "surrogate" else [],
+    output:
+        run="results/runs/{case}.nc",
+    log:
+        "logs/runs/simulate_case/{case}.log",
+    wildcard_constraints:
+        case=r"[A-Za-z0-9][A-Za-z0-9_.-]*",
+    retries: config["engine"]["openfast"]["retries"] if RUN_ENGINE == "openfast" else 0
+    threads: 1
+    params:
+        engine=RUN_ENGINE,
+        options=RUN_OPTIONS,
+        provenance=prov("engine", "tmd"),
+    script:
+        "../../scripts/simulate_case.py"
+
+
+# The runs of the study are requested by the schedule stage (results/runs/{controller}_{test}.nc);
+# this target lists none until that stage writes its case files.
+rule runs:
+    input:
+        [],
