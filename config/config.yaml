@@ -41,6 +41,11 @@ tests:
 engine:
   name: surrogate            # surrogate | openfast | auto
   deck_dir: null             # base deck folder; null = rosco's IEA-15-240-RWT-UMaineSemi deck
+  surrogate:                 # built-in surrogate (results/model/surrogate.nc from the deck)
+    radiation_dt: 0.2        # sample step of the radiation IRF for the ERA fit [s]
+    radiation_tmax: 60       # length of the sampled radiation IRF [s]
+    heave_states: 8          # radiation-memory states of heave [-]
+    surge_pitch_states: 20   # radiation-memory states of the coupled surge-pitch block [-]
   openfast:                  # OpenFAST engine (used when name is openfast, or auto finds one)
     executable: null         # path or command; null = $FOWTWIN_OPENFAST, else `openfast` on PATH
     timeout_s: 7200          # wall-clock limit of one run [s]; the run is killed after it
@@ -58,6 +63,7 @@ engine:
 # --- Hull TMDs ------------------------------------------------------------------------------
 tmd:
   mass: 686000.0             # m of each of the three TMDs [kg] (eq. 8)
+  stc_files: null            # StC files with TMD positions; null = deck's StC-Force-Col1..3.dat
 
 # --- Sea-state detection ("SS detection scheme and optimization", eqs 3-7, Tables 2-3) -----
 detection:

@@ -288,8 +288,32 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: settings of the built-in surrogate engine
-        properties: {}
+        description: settings of the built-in surrogate engine (fowtwin.model.build_model)
+        properties:
+          radiation_dt:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.2
+            description: sample step of the radiation impulse response for the ERA fit [s], (0, 1]
+          radiation_tmax:
+            type: number
+            minimum: 10
+            maximum: 600
+            default: 60
+            description: length of the sampled radiation impulse response [s], 10 to 600
+          heave_states:
+            type: integer
+            minimum: 2
+            maximum: 40
+            default: 8
+            description: states of the heave radiation-memory fit [-], 2 to 40
+          surge_pitch_states:
+            type: integer
+            minimum: 2
+            maximum: 60
+            default: 20
+            description: states of the coupled surge-pitch radiation-memory fit [-], 2 to 60
       openfast:
         type: object
         additionalProperties: false
@@ -382,6 +406,15 @@ properties:
         exclusiveMinimum: 0
         default: 686000.0
         description: m, mass of each TMD [kg] (eq. 8)
+      stc_files:
+        type: [array, "null"]
+        items: {type: string}
+        minItems: 3
+        maxItems: 3
+        default: null
+        description: >
+          StC input files giving the at-rest positions (StC_P_X/Y/Z) of TMDs 1..3; null = the
+          deck's StC-Force-Col1..3.dat next to the base deck folder
 
   detection:
     type: object

@@ -18,12 +18,12 @@ from fowtwin.engines import (
     make_schedule,
 )
 from fowtwin.engines.openfast_deck import (
-    TMD_POSITIONS,
     DeckSettings,
     ballast_without_tmds,
     elevation_file_rows,
     schedule_rows,
     stc_group_index,
+    tmd_positions,
     validate_elevation_file,
     wave_steps,
     write_case_deck,
@@ -96,23 +96,30 @@ def test_stc_group_index_is_v5_layout():
     assert stc_group_index() == [2809, 2812, 2834, 2837, 2859, 2862]
 
 
+def test_tmd_positions_are_the_outer_column_centres():
+    # VolturnUS-S outer columns at radius 51.75 m, 10 m below SWL (surrogate-design note §6)
+    expect = [[-51.75, 0.0, -10.0], [25.875, 44.8168, -10.0], [25.875, -44.8168, -10.0]]
+    np.testing.assert_allclose(tmd_positions(), expect, atol=1e-4)
+
+
 def test_ballast_keeps_the_deck_mass_properties():
     base = dict(
         mass=1.7838e7, cm=(0.0, 0.0, -14.4), inertia=(1.2507e10, 1.2507e10, 2.3667e10)
     )
-    new = ballast_without_tmds(**base, tmd_mass=MASS)
+    positions = tmd_positions()
+    new = ballast_without_tmds(**base, tmd_mass=MASS, positions=positions)
     # independent reassembly: new platform + three point masses about the old CM
     m = new["PtfmMass"] + 3 * MASS
     cm = (
         new["PtfmMass"] * np.array([new["PtfmCMxt"], new["PtfmCMyt"], new["PtfmCMzt"]])
-        + MASS * TMD_POSITIONS.sum(axis=0)
+        + MASS * positions.sum(axis=0)
     ) / m
     assert m == pytest.approx(base["mass"])
     np.testing.assert_allclose(cm, base["cm"], atol=1e-9)
     c_new = np.array([new["PtfmCMxt"], new["PtfmCMyt"], new["PtfmCMzt"]])
     for k, name in enumerate(("PtfmRIner", "PtfmPIner", "PtfmYIner")):
         a, b = [j for j in range(3) if j != k]
-        r_tmd = TMD_POSITIONS - np.array(base["cm"])
+        r_tmd = positions - np.array(base["cm"])
         r_new = c_new - np.array(base["cm"])
         total = (
             new[name]
@@ -130,7 +137,9 @@ def test_ballast_keeps_the_deck_mass_properties():
 
 def test_ballast_rejects_tmds_heavier_than_the_platform():
     with pytest.raises(DeckError, match="tmd.mass"):
-        ballast_without_tmds(1e6, (0, 0, -14), (1e9, 1e9, 1e9), tmd_mass=5e5)
+        ballast_without_tmds(
+            1e6, (0, 0, -14), (1e9, 1e9, 1e9), tmd_mass=5e5, positions=tmd_positions()
+        )
 
 
 def _smooth(n):
@@ -237,7 +246,7 @@ def test_generated_deck_gives_back_every_changed_value(scheduled_deck):
         assert stc["StC_DOF_MODE"] == 1 and stc["StC_Z_DOF"] and not stc["StC_X_DOF"]
         assert stc["StC_Z_M"] == MASS and stc["StC_Omni_M"] == 0
         assert (stc["StC_P_X"], stc["StC_P_Y"], stc["StC_P_Z"]) == tuple(
-            TMD_POSITIONS[i]
+            tmd_positions()[i]
         )
         assert stc["StC_CMODE"] == 5 and stc["StC_CChan"] == i + 1
         assert stc["StC_Z_PreLd"].strip('"').lower() == "gravity"

@@ -108,3 +108,27 @@ P1: {units: s, long_name: past window length of the detector, P1 = Δt_p}
 P2: {units: "1", long_name: shape of the past weight, P2 = b Δt_p / 2 (eq. 6)}
 P3: {units: s, long_name: future (forecast) window length of the FSSC, P3 = Δt_F}
 P4: {units: "1", long_name: weight of forecast waves of the FSSC, P4 = w_F}
+
+# --- surrogate model and characterization (issue 4) ----------------------------------------
+dof: {units: "1", long_name: "platform degree of freedom (surge, heave, pitch)"}
+dof2: {units: "1", long_name: platform degree of freedom (second matrix index)}
+line: {units: "1", long_name: mooring line number}
+case: {units: "1", long_name: index of a parameter set in a batch}
+offset: {units: m, long_name: imposed quasi-static surge offset}
+setpoint: {units: "1", long_name: index of a TMD stiffness set-point}
+cycle: {units: "1", long_name: index of a free-decay half cycle}
+period: {units: s, long_name: free-decay natural period (mean of zero up-crossing periods)}
+fairlead_tension: {units: N, long_name: mooring line tension at the fairlead}
+surge_force: {units: N, long_name: mooring restoring force in surge}
+decay_amplitude: {units: m or rad, long_name: mean amplitude of two successive free-decay peaks}
+decay_damping_ratio: {units: "1", long_name: damping ratio from the logarithmic decrement of successive peaks}
+stiffness_setpoint: {units: N m-1, long_name: commanded TMD stiffness of the set-point}
+damping_setpoint: {units: N s m-1, long_name: commanded TMD damping of the set-point}
+stiffness_identified: {units: N m-1, long_name: TMD stiffness identified from the force-stroke FRF}
+damping_identified: {units: N s m-1, long_name: TMD damping identified from the force-stroke FRF}
+mass_identified: {units: kg, long_name: TMD effective mass identified from the force-stroke FRF}
+frequency_identified: {units: Hz, long_name: TMD natural frequency identified from the force-stroke FRF}
+zeta_identified: {units: "1", long_name: TMD damping ratio identified from the force-stroke FRF}
+frequency_target: {units: Hz, long_name: theoretical TMD natural frequency sqrt(k/m)/(2 pi) of the set-point}
+calibration_a: {units: Hz, long_name: "calibration factor a of f0 = a k^b (eq. 10), k in N m-1"}
+calibration_b: {units: "1", long_name: calibration exponent b of f0 = a k^b (eq. 10)}

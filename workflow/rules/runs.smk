@@ -8,12 +8,14 @@ RUN_ENGINE = resolve_engine(
     config["engine"]["name"], config["engine"]["openfast"]["executable"]
 )
 RUN_OPTIONS = {
-    "surrogate": dict(config["engine"]["surrogate"]),
+    # engine.surrogate holds model-building settings (engine stage); simulate takes model=
+    "surrogate": {},
     "openfast": {
         **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
         "work_dir": "results/runs/openfast",
         "deck_dir": config["engine"]["deck_dir"],
         "tmd_mass": config["tmd"]["mass"],
+        "stc_files": config["tmd"].get("stc_files"),
     },
 }[RUN_ENGINE]
 

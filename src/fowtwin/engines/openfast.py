@@ -113,6 +113,7 @@ def simulate(
     max_mean_heave_m=5.0,
     deck_dir=None,
     tmd_mass=686000.0,
+    stc_files=None,
     templates_dir=None,
 ):
     """Simulate one case with OpenFAST.
@@ -149,6 +150,9 @@ def simulate(
         Base deck folder (``engine.deck_dir``); ``None`` = rosco's deck.
     tmd_mass : float
         Mass of each hull TMD (``tmd.mass``). [kg]
+    stc_files : list of str, optional
+        StC files giving the TMD positions (``tmd.stc_files``); ``None`` = the deck's
+        ``StC-Force-Col{1,2,3}.dat``, as the surrogate uses.
     templates_dir : str, optional
         Folder of the deck fragments; ``None`` = the repository's ``openfast_templates/``.
 
@@ -183,6 +187,7 @@ def simulate(
         wave_low_cutoff=float(wave_low_cutoff),
         wave_high_cutoff=None if wave_high_cutoff is None else float(wave_high_cutoff),
         tmd_mass=float(tmd_mass),
+        stc_files=None if stc_files is None else tuple(str(f) for f in stc_files),
         deck_dir=None if deck_dir is None else str(deck_dir),
         templates_dir=None if templates_dir is None else str(templates_dir),
     )

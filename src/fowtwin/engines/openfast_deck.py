@@ -45,7 +45,7 @@ __all__ = [
     "STC_GROUP_BASE",
     "STC_GROUP_STRIDE",
     "TEMPLATES_DIR",
-    "TMD_POSITIONS",
+    "DEFAULT_STC_FILES",
     "DeckSettings",
     "ballast_without_tmds",
     "deck_gravity",
@@ -54,6 +54,7 @@ __all__ = [
     "read_elevation_file",
     "schedule_rows",
     "stc_group_index",
+    "tmd_positions",
     "validate_elevation_file",
     "wave_steps",
     "write_case_deck",
@@ -69,12 +70,9 @@ TEMPLATES_DIR = Path(__file__).resolve().parents[3] / "openfast_templates"
 #: Root name of every generated case's files (``case.fst``, ``case.outb``, ...).
 DECK_ROOT = "case"
 
-#: At-rest positions (x, y, z) of hull TMDs 1..3 from the platform reference point, the
-#: centres of the three outer columns 10 m below the still-water line (rosco's
-#: ``StC-Force-Col{1,2,3}.dat``; surrogate-design note §6). [m]
-TMD_POSITIONS = np.array(
-    [[-51.75, 0.0, -10.0], [25.875, 44.8168, -10.0], [25.875, -44.8168, -10.0]]
-)
+#: The deck's hull StC files whose at-rest positions place TMDs 1..3 (rosco ships them next
+#: to the UMaineSemi folder; the surrogate reads the same files, surrogate-design note §6).
+DEFAULT_STC_FILES = tuple(f"StC-Force-Col{n}.dat" for n in TMDS)
 
 #: avrSWAP layout of StC control groups in OpenFAST v5.0.0 (``BladedInterface_EX.f90``):
 #: group g occupies records ``STC_GROUP_BASE + STC_GROUP_STRIDE (g - 1) + 1 ... + 25``.
@@ -132,6 +130,8 @@ class DeckSettings:
         high cut-off means the Nyquist frequency pi/WaveDT. [rad s-1]
     tmd_mass : float
         Mass of each hull TMD (taken out of the platform ballast). [kg]
+    stc_files : tuple of str or None
+        StC files that give the TMD positions (see :func:`tmd_positions`).
     deck_dir : str or None
         Base deck folder; ``None`` = rosco's IEA-15-240-RWT-UMaineSemi deck.
     templates_dir : str or None
@@ -146,6 +146,7 @@ class DeckSettings:
     wave_low_cutoff: float = 0.0
     wave_high_cutoff: float | None = None
     tmd_mass: float = 686000.0
+    stc_files: tuple[str, ...] | None = None
     deck_dir: str | None = None
     templates_dir: str | None = None
 
@@ -214,7 +215,7 @@ def stc_group_index(groups=TMDS):
 
 
 def ballast_without_tmds(
-    mass, cm, inertia, *, tmd_mass, positions=TMD_POSITIONS, products=(0.0, 0.0, 0.0)
+    mass, cm, inertia, *, tmd_mass, positions, products=(0.0, 0.0, 0.0)
 ):
     """Platform mass properties with the TMD masses taken out of the ballast.
 
@@ -290,6 +291,58 @@ def ballast_without_tmds(
                 f"terms, base {base}); only layouts symmetric about the CM are supported"
             )
     return out
+
+
+def tmd_positions(stc_files=None, deck_dir=None):
+    """At-rest positions of the hull TMDs, read from StC input files.
+
+    Parameters
+    ----------
+    stc_files : sequence of path-like, optional
+        One StC file per TMD (``StC_P_X/Y/Z`` are read). ``None`` = the deck's
+        ``StC-Force-Col{1,2,3}.dat`` in the deck folder or its parent (the three outer column
+        centres, 10 m below the still-water line).
+    deck_dir : str, optional
+        Base deck folder (``None`` = rosco's deck).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        x, y, z of TMDs 1..3 from the platform reference point. [m]
+
+    Raises
+    ------
+    DeckError
+        If the files are missing, not one per TMD, or lack a position key.
+    """
+    if stc_files is None:
+        folder = base_deck_dir(deck_dir)
+        for base in (folder, folder.parent):
+            files = [base / name for name in DEFAULT_STC_FILES]
+            if all(f.is_file() for f in files):
+                break
+        else:
+            raise DeckError(
+                f"no {list(DEFAULT_STC_FILES)} next to the deck {folder}; set tmd.stc_files"
+            )
+    else:
+        files = [Path(f) for f in stc_files]
+    if len(files) != len(TMDS):
+        raise DeckError(f"need one StC file per TMD ({len(TMDS)}), got {len(files)}")
+    out = []
+    for path in files:
+        if not path.is_file():
+            raise DeckError(f"StC file {str(path)!r} does not exist")
+        values = {}
+        for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+            parts = line.split()
+            if len(parts) >= 2 and parts[1] in ("StC_P_X", "StC_P_Y", "StC_P_Z"):
+                values[parts[1]] = float(parts[0])
+        missing = sorted({"StC_P_X", "StC_P_Y", "StC_P_Z"} - set(values))
+        if missing:
+            raise DeckError(f"StC file {str(path)!r} lacks {missing}")
+        out.append([values["StC_P_X"], values["StC_P_Y"], values["StC_P_Z"]])
+    return np.array(out)
 
 
 def _psf(n):
@@ -729,6 +782,7 @@ def write_case_deck(case, case_dir, settings=None):
     vt["HydroDyn"]["PotFile"] = [f"HydroData/{p.name}" for p in pot]
 
     # ballast: the TMD masses come out of the platform (option A)
+    positions = tmd_positions(settings.stc_files, settings.deck_dir)
     ed = vt["ElastoDyn"]
     ed.update(
         ballast_without_tmds(
@@ -736,6 +790,7 @@ def write_case_deck(case, case_dir, settings=None):
             (ed["PtfmCMxt"], ed["PtfmCMyt"], ed["PtfmCMzt"]),
             (ed["PtfmRIner"], ed["PtfmPIner"], ed["PtfmYIner"]),
             tmd_mass=settings.tmd_mass,
+            positions=positions,
             products=(ed["PtfmXYIner"], ed["PtfmYZIner"], ed["PtfmXZIner"]),
         )
     )
@@ -748,7 +803,7 @@ def write_case_deck(case, case_dir, settings=None):
     stcs, names = [], []
     for i, n in enumerate(TMDS):
         stc = copy.deepcopy(stc_template)
-        x, y, z = TMD_POSITIONS[i]
+        x, y, z = positions[i]
         stc.update(
             StC_P_X=float(x),
             StC_P_Y=float(y),
