@@ -78,6 +78,7 @@ detection:
       generations: 60        # paper: 60 for FSSC (more genes)
       genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}  # P3 [s], P4 [-]
   ga:                        # fowtwin.ga settings (schema $defs/ga_settings)
+    mode: batch              # batch (vectorised populations) | scatter (one job per individual)
     population: 60           # paper: 60 individuals
     gens_per_step: 10        # generations per job/checkpoint (result does not depend on it)
     seed: 1                  # with the problem name, seeds Python's random and NumPy

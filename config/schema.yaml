@@ -85,6 +85,14 @@ $defs:
     additionalProperties: false
     default: {}
     properties:
+      mode:
+        enum: [batch, scatter]
+        default: batch
+        description: >
+          'batch' = one job per gens_per_step generations, each population evaluated in one
+          vectorised call; 'scatter' = per generation one ask job, one job per individual
+          (for expensive engines, e.g. OpenFAST on SLURM) and one gather job (gens_per_step
+          is then ignored); both give identical results
       population:
         type: integer
         minimum: 2

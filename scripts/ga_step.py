@@ -1,18 +1,13 @@
-"""Snakemake script: advance one GA problem to checkpoint generation g (fowtwin.ga)."""
+"""Snakemake script: write checkpoint generation g of one GA problem (fowtwin.ga).
 
-from fowtwin.ga import run_checkpoint_step
+batch mode: advance from the previous checkpoint; scatter mode: gather the children's jobs.
+"""
+
+from fowtwin.ga import run_step
 from fowtwin.logs import script_logger
 
 script_logger(snakemake.log[0])
-inputs = dict(snakemake.input.items())
-run_checkpoint_step(
-    name=snakemake.params.name,
-    problem=snakemake.params.problem,
-    evaluator=snakemake.params.evaluator,
-    generation=snakemake.params.generation,
-    output=snakemake.output.checkpoint,
-    checkpoint=inputs.pop("checkpoint", None),
-    evaluator_inputs=inputs,
-    evaluator_options=snakemake.params.options,
-    provenance=snakemake.params.provenance,
-)
+p = snakemake.params
+run_step(mode=p.mode, name=p.name, problem=p.problem, evaluator=p.evaluator,
+         generation=p.generation, output=snakemake.output.checkpoint,
+         inputs=dict(snakemake.input.items()), options=p.options, provenance=p.provenance)

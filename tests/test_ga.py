@@ -279,3 +279,51 @@ def test_config_check_ga_blocks():
     )
     assert msgs and "detection.schemes.cssc.genes.P1" in msgs[0]
     assert not list(_check_ga({"detection": {"ga": {"population": 60, "elite": 1}}}))
+
+
+def test_scatter_file_steps_equal_batch(tmp_path):
+    spec = {"genes": {"x": [-5, 5], "y": [-5, 5], "z": [100, 3600]}, "population": 6}
+    spec.update(generations=3, seed=5)
+
+    def factory(inputs):
+        return shifted_sphere
+
+    prev, evaluated = None, []
+    for g in range(4):
+        ask = tmp_path / f"gen{g:03d}_ask.nc"
+        ga.run_ask_step(
+            problem=spec, name="sc", generation=g, output=ask, checkpoint=prev
+        )
+        inds = [tmp_path / f"gen{g:03d}_ind{i:03d}.nc" for i in range(6)]
+        for i in reversed(range(6)):  # any order
+            ga.run_individual_step(
+                ask_path=ask, index=i, evaluator=factory, output=inds[i]
+            )
+            evaluated.append(int(xr.load_dataset(inds[i]).attrs["ga_evaluated"]))
+        prev = tmp_path / f"gen{g:03d}.nc"
+        ga.run_tell_step(ask_path=ask, individuals=inds, output=prev)
+    problem = ga.Problem.from_mapping("sc", spec)
+    ref = ga.advance(ga.initialize(problem, shifted_sphere), shifted_sphere, until=3)
+    got = ga.load_checkpoint(prev)
+    xr.testing.assert_identical(ga.state_to_dataset(got), ga.state_to_dataset(ref))
+    assert sum(evaluated) == sum(
+        ref.logbook.select("nevals")
+    )  # unchanged children skipped
+
+
+def test_scatter_tell_refuses_stale_individual(tmp_path):
+    spec = {"genes": {"x": [-5, 5]}, "population": 3, "generations": 2, "seed": 1}
+    square = lambda x: (np.atleast_2d(x) ** 2).sum(1)  # noqa: E731
+    ask = tmp_path / "ask.nc"
+    ga.run_ask_step(problem=spec, name="st", generation=0, output=ask)
+    inds = [tmp_path / f"i{i}.nc" for i in range(3)]
+    for i in range(3):
+        ga.run_individual_step(
+            ask_path=ask, index=i, evaluator=lambda inputs: square, output=inds[i]
+        )
+    with pytest.raises(ValueError, match="does not hold child 0"):
+        ga.run_tell_step(
+            ask_path=ask,
+            individuals=[inds[1], inds[1], inds[2]],
+            output=tmp_path / "g.nc",
+        )

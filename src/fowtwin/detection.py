@@ -567,7 +567,8 @@ def ga_problem(
     Returns
     -------
     dict
-        ``problem`` (settings for :meth:`fowtwin.ga.Problem.from_mapping`), ``evaluator``
+        ``problem`` (settings for :meth:`fowtwin.ga.Problem.from_mapping`), ``mode``
+        (``ga_settings["mode"]``, default ``"batch"``), ``evaluator``
         (``"fowtwin.detection:ga_evaluator"``), ``inputs`` ({"train": path}) and
         ``options`` (keyword arguments of :func:`ga_evaluator`).
     """
@@ -580,6 +581,7 @@ def ga_problem(
     }
     return {
         "problem": problem_settings(bounds, ga_settings, generations=generations),
+        "mode": dict(ga_settings).get("mode", "batch"),
         "evaluator": "fowtwin.detection:ga_evaluator",
         "inputs": {"train": str(train_path)},
         "options": {

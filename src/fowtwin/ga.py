@@ -68,18 +68,27 @@ __all__ = [
     "Problem",
     "advance",
     "ask",
+    "ask_inputs",
+    "ask_path",
     "batch_from_function",
     "best_dataset",
     "chain_generations",
     "checkpoint_path",
     "final_checkpoint",
+    "individual_inputs",
+    "individual_path",
+    "initial_pending",
     "initialize",
     "load_checkpoint",
     "pending_genes",
     "previous_generation",
     "problem_settings",
     "resolve_evaluator",
+    "run_ask_step",
     "run_checkpoint_step",
+    "run_individual_step",
+    "run_step",
+    "run_tell_step",
     "save_checkpoint",
     "state_from_dataset",
     "state_to_dataset",
@@ -457,6 +466,42 @@ def _record(state, nevals):
     )
 
 
+def initial_pending(problem):
+    """The initial population, drawn but not evaluated (a pending state at generation -1).
+
+    :func:`tell` with its objectives gives generation 0, exactly as :func:`initialize`.
+
+    Parameters
+    ----------
+    problem : Problem
+
+    Returns
+    -------
+    GAState
+    """
+    py_seed, np_seed = _seeds(problem)
+    rng = np.random.default_rng(np_seed)
+    genes = rng.uniform(
+        problem.low, problem.high, (problem.population, len(problem.genes))
+    )
+    logbook = tools.Logbook()
+    logbook.header = ["gen", "nevals", "min", "mean", "max", "std", "best"]
+    nan = np.full(problem.population, np.nan)
+    return GAState(
+        problem=problem,
+        generation=-1,
+        population=genes.copy(),
+        fitness=nan.copy(),
+        hof_genes=np.empty((0, len(problem.genes))),
+        hof_fitness=np.empty(0),
+        logbook=logbook,
+        random_state=random.Random(py_seed).getstate(),
+        numpy_state=rng.bit_generator.state,
+        offspring=genes,
+        offspring_fitness=nan,
+    )
+
+
 def initialize(problem, evaluate):
     """Draw and evaluate the initial population (generation 0).
 
@@ -470,29 +515,9 @@ def initialize(problem, evaluate):
     -------
     GAState
     """
-    py_seed, np_seed = _seeds(problem)
-    rng = np.random.default_rng(np_seed)
-    genes = rng.uniform(
-        problem.low, problem.high, (problem.population, len(problem.genes))
-    )
-    fit = _evaluate(problem, evaluate, genes)
-    empty = np.empty((0, len(problem.genes)))
-    hof_g, hof_f = _update_hof(problem, empty, np.empty(0), genes, fit)
-    logbook = tools.Logbook()
-    logbook.header = ["gen", "nevals", "min", "mean", "max", "std", "best"]
-    state = GAState(
-        problem=problem,
-        generation=0,
-        population=genes,
-        fitness=fit,
-        hof_genes=hof_g,
-        hof_fitness=hof_f,
-        logbook=logbook,
-        random_state=random.Random(py_seed).getstate(),
-        numpy_state=rng.bit_generator.state,
-    )
-    _record(state, len(genes))
-    return state
+    state = initial_pending(problem)
+    _, genes = pending_genes(state)
+    return tell(state, _evaluate(problem, evaluate, genes))
 
 
 def _vary(problem, population, fitness):
@@ -604,7 +629,7 @@ def tell(state, values):
     fit = state.offspring_fitness.copy()
     fit[idx] = values
     pop = state.offspring.copy()
-    n_elite = problem.operators.elite
+    n_elite = min(problem.operators.elite, len(state.hof_fitness))
     if n_elite:
         worst = np.argsort(-fit, kind="stable")[:n_elite]
         elites_g = state.hof_genes[:n_elite]
@@ -1001,6 +1026,152 @@ def run_checkpoint_step(
     return state
 
 
+def run_ask_step(
+    *, problem, name, generation, output, checkpoint=None, provenance=None
+):
+    """Scatter step 1: write the pending state of generation ``generation`` (``gen{g}_ask.nc``).
+
+    Parameters
+    ----------
+    problem : Mapping or Problem
+    name : str
+    generation : int
+        Generation whose children are proposed (0 = the initial population).
+    output : path-like
+    checkpoint : path-like, optional
+        Checkpoint of generation ``generation - 1`` (None for generation 0).
+    provenance : Mapping, optional
+
+    Returns
+    -------
+    GAState
+        The pending state.
+    """
+    if not isinstance(problem, Problem):
+        problem = Problem.from_mapping(name, problem)
+    if generation == 0:
+        state = initial_pending(problem)
+    else:
+        state = load_checkpoint(Path(checkpoint), problem)
+        if state.generation != generation - 1:
+            raise ValueError(
+                f"{checkpoint}: generation {state.generation}, expected {generation - 1}"
+            )
+        state = ask(state)
+    save_checkpoint(state, output, provenance=provenance)
+    return state
+
+
+def run_individual_step(
+    *,
+    ask_path,
+    index,
+    evaluator,
+    output,
+    evaluator_inputs=None,
+    evaluator_options=None,
+    provenance=None,
+):
+    """Scatter step 2: evaluate one child of a pending state (one job per individual).
+
+    A child that did not change keeps its parent's objective and is not evaluated.
+
+    Parameters
+    ----------
+    ask_path : path-like
+        ``gen{g}_ask.nc``.
+    index : int
+        Individual index.
+    evaluator : str or callable
+        Evaluator factory (see :func:`run_checkpoint_step`).
+    output : path-like
+        ``gen{g}/ind{index:03d}.nc``.
+    evaluator_inputs, evaluator_options : Mapping, optional
+    provenance : Mapping, optional
+
+    Returns
+    -------
+    float
+        The objective.
+    """
+    state = load_checkpoint(ask_path)
+    if not state.pending:
+        raise ValueError(
+            f"{ask_path}: not a pending GA state (no children to evaluate)"
+        )
+    genes = state.offspring[index]
+    value = state.offspring_fitness[index]
+    evaluated = not np.isfinite(value)
+    if evaluated:
+        factory = (
+            resolve_evaluator(evaluator) if isinstance(evaluator, str) else evaluator
+        )
+        evaluate = factory(
+            dict(evaluator_inputs or {}), **dict(evaluator_options or {})
+        )
+        value = _evaluate(state.problem, evaluate, genes[None, :])[0]
+    ds = xr.Dataset(
+        {
+            "ga_individual_genes": ("gene", genes),
+            "ga_individual_fitness": ((), float(value)),
+        },
+        coords={"gene": state.problem.gene_names},
+        attrs={
+            "ga_problem": state.problem.name,
+            "ga_generation": int(state.generation + 1),
+            "ga_individual": int(index),
+            "ga_evaluated": int(evaluated),
+        },
+    )
+    write_dataset(ds, output, provenance=provenance)
+    return float(value)
+
+
+def run_tell_step(*, ask_path, individuals, output, provenance=None):
+    """Scatter step 3: gather the children's objectives and write the next checkpoint.
+
+    Parameters
+    ----------
+    ask_path : path-like
+        ``gen{g}_ask.nc``.
+    individuals : sequence of path-like
+        One ``ind{i:03d}.nc`` per individual, in index order.
+    output : path-like
+        ``gen{g}.nc``.
+    provenance : Mapping, optional
+
+    Returns
+    -------
+    GAState
+
+    Raises
+    ------
+    ValueError
+        If the individual files do not match the pending children (count, index or genes).
+    """
+    state = load_checkpoint(ask_path)
+    idx, genes = pending_genes(state)
+    if len(individuals) != state.problem.population:
+        raise ValueError(
+            f"{len(individuals)} individual files for a population of "
+            f"{state.problem.population}"
+        )
+    values = []
+    for i, row in zip(idx, genes, strict=True):
+        ind = read_dataset(individuals[i], required=["ga_individual_fitness"])
+        if int(ind.attrs["ga_individual"]) != int(i) or not np.array_equal(
+            ind["ga_individual_genes"].values, row
+        ):
+            raise ValueError(
+                f"{individuals[i]} does not hold child {i} of {ask_path}; delete it and "
+                "rerun"
+            )
+        values.append(float(ind["ga_individual_fitness"]))
+    state = tell(state, np.array(values))
+    save_checkpoint(state, output, provenance=provenance)
+    return state
+
+
 def write_best(checkpoint, output, *, provenance=None):
     """Write ``best.nc`` (:func:`best_dataset`) from a problem's last checkpoint.
 
@@ -1065,11 +1236,101 @@ def step_inputs(problems, name, generation, *, root="results/ga"):
             f"GA problem {name!r} has {settings['generations']} generations; no checkpoint "
             f"gen{generation:03d}"
         )
+    if _mode(entry) == "scatter":
+        return {
+            "ask": ask_path(name, generation, root=root),
+            "individuals": [
+                individual_path(name, generation, i, root=root)
+                for i in range(settings["population"])
+            ],
+        }
     out = dict(entry.get("inputs", {}))
     prev = previous_generation(generation, settings.get("gens_per_step", 10))
     if prev is not None:
         out["checkpoint"] = checkpoint_path(name, prev, root=root)
     return out
+
+
+def ask_inputs(problems, name, generation, *, root="results/ga"):
+    """Inputs of the scatter job that proposes generation ``generation``'s children. (dict)"""
+    if _mode(_entry(problems, name)) != "scatter":
+        raise ValueError(f"GA problem {name!r} is not in scatter mode")
+    if generation == 0:
+        return {}
+    return {"checkpoint": checkpoint_path(name, generation - 1, root=root)}
+
+
+def individual_inputs(problems, name, generation, *, root="results/ga"):
+    """Inputs of the job that evaluates one child: evaluator inputs plus the ask file. (dict)"""
+    entry = _entry(problems, name)
+    return {**entry.get("inputs", {}), "ask": ask_path(name, generation, root=root)}
+
+
+def ask_path(problem, generation, *, root="results/ga"):
+    """Pending state of a scatter generation: ``{root}/{problem}/gen{g:03d}_ask.nc``. (str)"""
+    return f"{root}/{problem}/gen{int(generation):03d}_ask.nc"
+
+
+def individual_path(problem, generation, index, *, root="results/ga"):
+    """One child's objective: ``{root}/{problem}/gen{g:03d}/ind{i:03d}.nc``. (str)"""
+    return f"{root}/{problem}/gen{int(generation):03d}/ind{int(index):03d}.nc"
+
+
+def _mode(entry):
+    mode = entry.get("mode", "batch")
+    if mode not in ("batch", "scatter"):
+        raise ValueError(f"GA mode {mode!r} is not known; choose 'batch' or 'scatter'")
+    return mode
+
+
+def run_step(
+    *,
+    mode,
+    name,
+    problem,
+    evaluator,
+    generation,
+    output,
+    inputs,
+    options=None,
+    provenance=None,
+):
+    """The workflow's checkpoint step in either mode (what ``scripts/ga_step.py`` calls).
+
+    Parameters
+    ----------
+    mode : {"batch", "scatter"}
+        ``batch``: advance from the previous checkpoint, evaluating whole populations with
+        the evaluator (:func:`run_checkpoint_step`). ``scatter``: gather the objectives of
+        the per-individual jobs of this generation (:func:`run_tell_step`).
+    name, problem, evaluator, generation, output, options, provenance
+        See :func:`run_checkpoint_step`.
+    inputs : Mapping
+        The rule's named inputs (:func:`step_inputs`).
+
+    Returns
+    -------
+    GAState
+    """
+    inputs = dict(inputs)
+    if mode == "scatter":
+        return run_tell_step(
+            ask_path=inputs["ask"],
+            individuals=list(inputs["individuals"]),
+            output=output,
+            provenance=provenance,
+        )
+    return run_checkpoint_step(
+        problem=problem,
+        name=name,
+        evaluator=evaluator,
+        generation=generation,
+        output=output,
+        checkpoint=inputs.pop("checkpoint", None),
+        evaluator_inputs=inputs,
+        evaluator_options=options,
+        provenance=provenance,
+    )
 
 
 def final_checkpoint(problems, name, *, root="results/ga"):
@@ -1096,7 +1357,8 @@ def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
     genes : Mapping
         {name: [low, high]}.
     settings : Mapping
-        GA settings (population, seed, operators, ...), e.g. a config ``ga`` block.
+        GA settings (population, seed, operators, ...), e.g. a config ``ga`` block
+        (its workflow-level ``mode`` is dropped).
     generations : int
 
     Returns
@@ -1104,7 +1366,7 @@ def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
     dict
         Input of :meth:`Problem.from_mapping`.
     """
-    out = {k: v for k, v in dict(settings).items() if v is not None}
+    out = {k: v for k, v in dict(settings).items() if v is not None and k != "mode"}
     out["genes"] = {
         k: dict(v) if isinstance(v, Mapping) else list(v)
         for k, v in dict(genes).items()

@@ -77,37 +77,37 @@ stiffness: {units: N m-1, long_name: TMD spring stiffness}
 damping: {units: N s m-1, long_name: TMD damping coefficient}
 
 # --- genetic algorithm checkpoints (fowtwin.ga; results/ga/{problem}/gen{g:03d}.nc) ---------
-rank: {units: "1", long_name: hall-of-fame rank (0 = best)}
-mt_word: {units: "1", long_name: index of a word of the Mersenne-Twister state of Python's random module}
-ga_population: {units: "1", long_name: genes of the population after the generation (gene units in attribute ga_gene_units)}
-ga_fitness: {units: "1", long_name: objective of each individual of the population (minimised)}
-ga_offspring: {units: "1", long_name: genes of the children of the next generation awaiting evaluation}
-ga_offspring_fitness: {units: "1", long_name: objective of each child (NaN = still to evaluate)}
-ga_hof_genes: {units: "1", long_name: genes of the hall of fame (best distinct individuals found)}
-ga_hof_fitness: {units: "1", long_name: objective of the hall-of-fame individuals}
-ga_gene_lower: {units: "1", long_name: lower bound of each gene}
-ga_gene_upper: {units: "1", long_name: upper bound of each gene}
-ga_nevals: {units: "1", long_name: objective evaluations in the generation}
-ga_fitness_min: {units: "1", long_name: smallest objective of the population}
-ga_fitness_mean: {units: "1", long_name: mean objective of the population}
-ga_fitness_max: {units: "1", long_name: largest objective of the population}
-ga_fitness_std: {units: "1", long_name: standard deviation of the objective of the population}
-ga_best_genes_history: {units: "1", long_name: genes of the best individual found up to the generation}
+rank: {units: "1", long_name: "hall-of-fame rank (0 = best)"}
+mt_word: {units: "1", long_name: "index of a word of the Mersenne-Twister state of Python's random module"}
+ga_population: {units: "1", long_name: "genes of the population after the generation (gene units in attribute ga_gene_units)"}
+ga_fitness: {units: "1", long_name: "objective of each individual of the population (minimised)"}
+ga_offspring: {units: "1", long_name: "genes of the children of the next generation awaiting evaluation"}
+ga_offspring_fitness: {units: "1", long_name: "objective of each child (NaN = still to evaluate)"}
+ga_hof_genes: {units: "1", long_name: "genes of the hall of fame (best distinct individuals found)"}
+ga_hof_fitness: {units: "1", long_name: "objective of the hall-of-fame individuals"}
+ga_gene_lower: {units: "1", long_name: "lower bound of each gene"}
+ga_gene_upper: {units: "1", long_name: "upper bound of each gene"}
+ga_nevals: {units: "1", long_name: "objective evaluations in the generation"}
+ga_fitness_min: {units: "1", long_name: "smallest objective of the population"}
+ga_fitness_mean: {units: "1", long_name: "mean objective of the population"}
+ga_fitness_max: {units: "1", long_name: "largest objective of the population"}
+ga_fitness_std: {units: "1", long_name: "standard deviation of the objective of the population"}
+ga_best_genes_history: {units: "1", long_name: "genes of the best individual found up to the generation"}
 ga_random_state: {units: "1", long_name: "Mersenne-Twister state words of Python's random module, random.getstate() item 1"}
-ga_random_gauss_next: {units: "1", long_name: cached Gaussian value of Python's random module (NaN = None)}
-ga_best_genes: {units: "1", long_name: genes of the best individual of the run}
-ga_best_fitness: {units: "1", long_name: objective of the best individual of the run}
+ga_random_gauss_next: {units: "1", long_name: "cached Gaussian value of Python's random module (NaN = None)"}
+ga_best_genes: {units: "1", long_name: "genes of the best individual of the run"}
+ga_best_fitness: {units: "1", long_name: "objective of the best individual of the run"}
 
 # --- sea-state detection (fowtwin.detection; results/detection/{scheme}_{test}.nc) ----------
-Hs_detected: {units: m, long_name: significant wave height detected (weighted H1/3 of the detector window)}
-Te_detected: {units: s, long_name: wave period detected, Te (weighted T1/3 of the detector window)}
-n_waves_window: {units: "1", long_name: zero up-crossing waves with positive weight in the detector window}
-estimate_held: {units: "1", long_name: 1 where the window held too few waves and the previous estimate was kept}
+Hs_detected: {units: m, long_name: "significant wave height detected (weighted H1/3 of the detector window)"}
+Te_detected: {units: s, long_name: "wave period detected, Te (weighted T1/3 of the detector window)"}
+n_waves_window: {units: "1", long_name: "zero up-crossing waves with positive weight in the detector window"}
+estimate_held: {units: "1", long_name: "1 where the window held too few waves and the previous estimate was kept"}
 detection_objective: {units: "1", long_name: "detection objective of eq. 7, mean of half the absolute Hs (m) and period (s) errors"}
-P1: {units: s, long_name: past window length of the detector, P1 = Δt_p}
-P2: {units: "1", long_name: shape of the past weight, P2 = b Δt_p / 2 (eq. 6)}
-P3: {units: s, long_name: future (forecast) window length of the FSSC, P3 = Δt_F}
-P4: {units: "1", long_name: weight of forecast waves of the FSSC, P4 = w_F}
+P1: {units: s, long_name: "past window length of the detector, P1 = Δt_p"}
+P2: {units: "1", long_name: "shape of the past weight, P2 = b Δt_p / 2 (eq. 6)"}
+P3: {units: s, long_name: "future (forecast) window length of the FSSC, P3 = Δt_F"}
+P4: {units: "1", long_name: "weight of forecast waves of the FSSC, P4 = w_F"}
 
 # --- surrogate model and characterization (issue 4) ----------------------------------------
 dof: {units: "1", long_name: "platform degree of freedom (surge, heave, pitch)"}
@@ -132,3 +132,5 @@ zeta_identified: {units: "1", long_name: TMD damping ratio identified from the f
 frequency_target: {units: Hz, long_name: theoretical TMD natural frequency sqrt(k/m)/(2 pi) of the set-point}
 calibration_a: {units: Hz, long_name: "calibration factor a of f0 = a k^b (eq. 10), k in N m-1"}
 calibration_b: {units: "1", long_name: calibration exponent b of f0 = a k^b (eq. 10)}
+ga_individual_genes: {units: "1", long_name: "genes of one child evaluated by its own job (scatter/gather GA)"}
+ga_individual_fitness: {units: "1", long_name: "objective of one child evaluated by its own job (scatter/gather GA)"}

@@ -2,12 +2,15 @@
 # Tables 2-3, figs 5-6): GA-tuned CSSC/FSSC detectors per test, PSSC with the CSSC's P1,
 # Table 3, fig 6 and one GA convergence figure per problem.
 #
-# Generic GA chain (fowtwin.ga): GA_PROBLEMS maps a problem name to its settings, evaluator
-# factory ("module:function"), named input files and evaluator options. Any later stage adds
-# its problems with GA_PROBLEMS.update({...}) and gets results/ga/{problem}/gen{g}.nc ->
-# best.nc from the rules ga_step / ga_best below, with no new rules.
+# Generic GA chain (fowtwin.ga): GA_PROBLEMS maps a problem name to its settings, mode
+# (batch | scatter), evaluator factory ("module:function"), named input files, evaluator
+# options and provenance. Any later stage adds its problems with GA_PROBLEMS.update({...})
+# and gets results/ga/{problem}/gen{g}.nc -> best.nc from the rules below, with no new rules.
+# batch: ga_step advances gens_per_step generations per job. scatter: per generation g,
+# ga_ask proposes the children (gen{g}_ask.nc), ga_evaluate_individual evaluates one child
+# per job (gen{g}/ind{i}.nc) and ga_step gathers them into gen{g}.nc.
 from fowtwin.detection import ga_problem as detection_ga_problem
-from fowtwin.ga import final_checkpoint, step_inputs
+from fowtwin.ga import ask_inputs, final_checkpoint, individual_inputs, step_inputs
 
 GA_PROBLEMS = {}
 GA_PROBLEMS.update(
@@ -45,6 +48,7 @@ rule ga_step:
         g=r"\d{3}",
     params:
         name=lambda w: w.problem,
+        mode=lambda w: GA_PROBLEMS[w.problem].get("mode", "batch"),
         problem=lambda w: GA_PROBLEMS[w.problem]["problem"],
         evaluator=lambda w: GA_PROBLEMS[w.problem]["evaluator"],
         options=lambda w: GA_PROBLEMS[w.problem]["options"],
@@ -52,6 +56,45 @@ rule ga_step:
         provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
     script:
         "../../scripts/ga_step.py"
+
+
+rule ga_ask:
+    input:
+        unpack(lambda w: ask_inputs(GA_PROBLEMS, w.problem, int(w.g))),
+    output:
+        ask="results/ga/{problem}/gen{g}_ask.nc",
+    log:
+        "logs/ga/ga_ask/{problem}/gen{g}.log",
+    wildcard_constraints:
+        problem=r"[A-Za-z0-9_]+",
+        g=r"\d{3}",
+    params:
+        name=lambda w: w.problem,
+        problem=lambda w: GA_PROBLEMS[w.problem]["problem"],
+        generation=lambda w: int(w.g),
+        provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
+    script:
+        "../../scripts/ga_ask.py"
+
+
+rule ga_evaluate_individual:
+    input:
+        unpack(lambda w: individual_inputs(GA_PROBLEMS, w.problem, int(w.g))),
+    output:
+        individual="results/ga/{problem}/gen{g}/ind{i}.nc",
+    log:
+        "logs/ga/ga_evaluate_individual/{problem}/gen{g}/ind{i}.log",
+    wildcard_constraints:
+        problem=r"[A-Za-z0-9_]+",
+        g=r"\d{3}",
+        i=r"\d{3}",
+    params:
+        index=lambda w: int(w.i),
+        evaluator=lambda w: GA_PROBLEMS[w.problem]["evaluator"],
+        options=lambda w: GA_PROBLEMS[w.problem]["options"],
+        provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
+    script:
+        "../../scripts/ga_individual.py"
 
 
 rule ga_best:
