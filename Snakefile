@@ -17,6 +17,7 @@ validate_config(config, schema_path=Path(workflow.basedir) / "config" / "schema.
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/waves.smk"
+include: "workflow/rules/engine.smk"
 include: "workflow/rules/detection.smk"
 include: "workflow/rules/runs.smk"
 
@@ -25,5 +26,6 @@ rule all:
     default_target: True
     input:
         rules.waves.input,
+        rules.engine.input,
         rules.detection.input,
         rules.runs.input,

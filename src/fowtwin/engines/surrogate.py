@@ -1,0 +1,1145 @@
+"""The built-in surrogate engine: a linear time-domain model of the same platform (DESIGN §3).
+
+State ``s = [q, qdot, xi]`` with generalised coordinates ``q = [x, z, theta, u1, u2, u3]``
+(surge, heave, pitch of the hull about its static equilibrium and the TMD strokes relative to
+the hull) and the radiation-memory states ``xi``::
+
+    (M_rb + A_inf) q'' + (B_lin + B_drag + B_tmd(t)) q' + (K_hull + K_tmd(t)) q
+        = F1(t) + F2(t) - C_r xi ,      xi' = A_r xi + B_r q'_hull
+
+The TMD spring and damper only add diagonal terms, so the mass matrix is constant. Wave loads
+are inputs computed from the elevation record: first order from WAMIT's ``.3`` by FFT and the
+second-order difference-frequency force from the full ``.12d`` QTF. HydroDyn's quadratic drag
+``AddBQuad`` is linearised stochastically per case (``B_eq = sqrt(8/pi) sigma_v BQ``).
+
+Time integration is the exact first-order-hold discretisation of each interval of constant K
+and C, in modal form (independent one-pole recursions, evaluated block-wise). With constant K
+and C per case, :func:`simulate_constant` solves the same linear model in the frequency domain
+for many parameter sets at once (the periodic steady state of the same equations).
+
+Public API: :func:`simulate`, :func:`simulate_batch`, :func:`simulate_constant`,
+:func:`load_model`, :func:`wave_forces`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+from collections import OrderedDict
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+import scipy.interpolate
+import scipy.signal
+import xarray as xr
+
+from fowtwin import __version__
+from fowtwin.engines import CHANNELS, TMDS, Case
+
+__all__ = [
+    "SurrogateModel",
+    "load_model",
+    "rao",
+    "simulate",
+    "simulate_batch",
+    "simulate_constant",
+    "wave_forces",
+]
+
+logger = logging.getLogger(__name__)
+
+ENGINE = "surrogate"
+
+#: What ``fidelity: simplified`` changes (stored in the output attrs).
+FIDELITY_NOTES = {
+    "full": "rigid 3-DOF hull + 3 TMDs, first- and second-order wave forces",
+    "simplified": (
+        "same equations as full (the surrogate is already the rigid-body model that the "
+        "study's simplified OpenFAST model reduces to; second-order forces are kept because "
+        "they set the pitch resonance the lookup optimises)"
+    ),
+}
+
+_N_HULL = 3
+_N_TMD = len(TMDS)
+_N_Q = _N_HULL + _N_TMD
+
+
+# --------------------------------------------------------------------------------------
+# model
+# --------------------------------------------------------------------------------------
+@dataclass(frozen=True, eq=False)
+class SurrogateModel:
+    """NumPy view of a model dataset from :func:`fowtwin.model.build_model`.
+
+    Use :func:`load_model` to create one; it is immutable and caches derived matrices.
+    """
+
+    ds: xr.Dataset
+
+    @cached_property
+    def hash(self):
+        return str(self.ds.attrs.get("model_hash", "unknown"))
+
+    @cached_property
+    def version(self):
+        """``engine_version`` string: fowtwin version + model hash."""
+        return f"{__version__}+model.{self.hash}"
+
+    def _v(self, name):
+        return np.asarray(self.ds[name].values, dtype=float)
+
+    @cached_property
+    def g(self):
+        return float(self.ds["gravity"])
+
+    @cached_property
+    def m_tmd(self):
+        return self._v("tmd_mass")
+
+    @cached_property
+    def x_tmd(self):
+        return self._v("tmd_x")
+
+    @cached_property
+    def v_tmd(self):
+        """Hull vertical displacement at TMD column i per hull DOF: (3 tmd, 3 dof)."""
+        return np.stack([np.array([0.0, 1.0, -x]) for x in self.x_tmd])
+
+    @cached_property
+    def mass_hull(self):
+        """Hull mass incl. locked TMD masses, A_inf and mooring-line inertia (3x3)."""
+        return (
+            self._v("mass_matrix")
+            + self._v("added_mass_inf")
+            + self._v("mooring_added_mass")
+        )
+
+    @cached_property
+    def mass(self):
+        """6x6 mass matrix in (surge, heave, pitch, u1, u2, u3)."""
+        m = np.zeros((_N_Q, _N_Q))
+        m[:3, :3] = self.mass_hull
+        for i in range(_N_TMD):
+            m[:3, 3 + i] = m[3 + i, :3] = self.m_tmd[i] * self.v_tmd[i]
+            m[3 + i, 3 + i] = self.m_tmd[i]
+        return m
+
+    @cached_property
+    def mass_inv(self):
+        return np.linalg.inv(self.mass)
+
+    @cached_property
+    def mass_locked_inv(self):
+        return np.linalg.inv(self.mass_hull)
+
+    @cached_property
+    def stiffness_hull(self):
+        return self._v("restoring_stiffness")
+
+    @cached_property
+    def damping_hull(self):
+        """Linear hull damping without drag: AddBLin + mooring-line damping (3x3)."""
+        return self._v("linear_damping") + self._v("mooring_damping")
+
+    @cached_property
+    def bquad(self):
+        return self._v("quadratic_damping")
+
+    @cached_property
+    def radiation(self):
+        return self._v("radiation_A"), self._v("radiation_B"), self._v("radiation_C")
+
+    @cached_property
+    def radiation_modal(self):
+        a, b, c = self.radiation
+        lam, vec = np.linalg.eig(a)
+        return lam, c @ vec, np.linalg.solve(vec, b)
+
+    def radiation_kernel(self, omega):
+        """Memory transfer ``K(i w) = C (i w - A)^-1 B`` on ``omega`` -> (n, 3, 3)."""
+        lam, cv, vb = self.radiation_modal
+        d = 1.0 / (1j * np.asarray(omega)[:, None] - lam[None, :])
+        return np.einsum("im,wm,mj->wij", cv, d, vb)
+
+    @cached_property
+    def equilibrium(self):
+        return self._v("equilibrium")
+
+    @cached_property
+    def excitation(self):
+        return self._v("excitation_omega"), self._v("excitation_re") + 1j * self._v(
+            "excitation_im"
+        )
+
+    @cached_property
+    def qtf(self):
+        w = self._v("qtf_omega1")
+        t = self._v("qtf_re") + 1j * self._v("qtf_im")
+        return w, t
+
+    @cached_property
+    def qtf_interpolators(self):
+        w, t = self.qtf
+        return [
+            scipy.interpolate.RegularGridInterpolator(
+                (w, w), part, bounds_error=False, fill_value=0.0
+            )
+            for part in (t.real, t.imag)
+        ]
+
+    @cached_property
+    def tower(self):
+        return (
+            float(self.ds["twr_S"]),
+            float(self.ds["twr_Sx"]),
+            float(self.ds["twr_J"]),
+        )
+
+    @cached_property
+    def diff_cutoff(self):
+        hi = float(self.ds["diff_cutoff_high"])
+        return float(self.ds["diff_cutoff_low"]), (hi if hi > 0 else np.inf)
+
+
+_MODEL_CACHE: OrderedDict = OrderedDict()
+
+
+def load_model(model):
+    """A :class:`SurrogateModel` from a path, a dataset or a model (cached by hash/path).
+
+    Parameters
+    ----------
+    model : str, path-like, xarray.Dataset or SurrogateModel
+        ``results/model/surrogate.nc`` or the dataset of :func:`fowtwin.model.build_model`.
+
+    Returns
+    -------
+    SurrogateModel
+
+    Raises
+    ------
+    TypeError
+        For any other type.
+    """
+    if isinstance(model, SurrogateModel):
+        return model
+    if isinstance(model, (str, Path)):
+        key = ("path", str(Path(model).resolve()), Path(model).stat().st_mtime_ns)
+        if key not in _MODEL_CACHE:
+            from fowtwin.io import read_dataset
+
+            ds = read_dataset(model, required=("mass_matrix", "radiation_A", "qtf_re"))
+            _MODEL_CACHE[key] = SurrogateModel(ds)
+    elif isinstance(model, xr.Dataset):
+        key = ("ds", id(model), model.attrs.get("model_hash"))
+        if key not in _MODEL_CACHE:
+            _MODEL_CACHE[key] = SurrogateModel(model)
+    else:
+        raise TypeError(
+            f"model must be a path to surrogate.nc, an xarray.Dataset or a SurrogateModel, "
+            f"got {type(model).__name__}"
+        )
+    _MODEL_CACHE.move_to_end(key)
+    while len(_MODEL_CACHE) > 8:
+        _MODEL_CACHE.popitem(last=False)
+    return _MODEL_CACHE[key]
+
+
+# --------------------------------------------------------------------------------------
+# wave forces
+# --------------------------------------------------------------------------------------
+_GRID_CACHE: OrderedDict = OrderedDict()
+_FORCE_CACHE: OrderedDict = OrderedDict()
+
+
+def _lru(cache, key, make, size=8):
+    if key in cache:
+        cache.move_to_end(key)
+        return cache[key]
+    value = make()
+    cache[key] = value
+    while len(cache) > size:
+        cache.popitem(last=False)
+    return value
+
+
+def _qtf_grid(m, n, dt):
+    """QTF interpolated onto the record's (omega_{J+K}, omega_K) pairs, cached by (n, dt)."""
+
+    def make():
+        dw = 2 * np.pi / (n * dt)
+        w_q, _ = m.qtf
+        lo, hi = m.diff_cutoff
+        k_lo = max(1, int(np.ceil(w_q[0] / dw - 1e-9)))
+        k_hi = min(n // 2 - 1, int(np.floor(w_q[-1] / dw + 1e-9)))
+        if k_hi <= k_lo:
+            return None
+        j_max = min(int(np.floor(min(hi, w_q[-1] - w_q[0]) / dw + 1e-9)), k_hi - k_lo)
+        j = np.arange(j_max + 1)[:, None]
+        k = np.arange(k_lo, k_hi + 1)[None, :]
+        valid = (k + j) <= k_hi
+        valid &= (j * dw >= lo) | (j == 0)
+        pts = np.stack(np.broadcast_arrays((k + j) * dw, k * dw), axis=-1)
+        re, im = m.qtf_interpolators
+        t = re(pts.reshape(-1, 2)) + 1j * im(pts.reshape(-1, 2))
+        t = t.reshape(j.shape[0], k.shape[1], _N_HULL) * valid[..., None]
+        return k_lo, k_hi, j_max, t
+
+    return _lru(_GRID_CACHE, (m.hash, n, round(dt, 12)), make, size=4)
+
+
+def _force_spectrum(m, eta, dt, second_order):
+    """rfft-scaled spectrum (n//2+1, 3) of the hull wave forces of a record."""
+    n = eta.size
+    y = np.fft.rfft(eta)
+    w = 2 * np.pi * np.fft.rfftfreq(n, dt)
+    w_x, x = m.excitation
+    xi = np.empty((w.size, _N_HULL), complex)
+    for d in range(_N_HULL):
+        xi[:, d] = np.interp(w, w_x, x[:, d].real) + 1j * np.interp(
+            w, w_x, x[:, d].imag
+        )
+    xi[w > w_x[-1]] = 0.0
+    spec = xi * y[:, None]
+    if second_order:
+        grid = _qtf_grid(m, n, dt)
+        if grid is not None:
+            k_lo, k_hi, j_max, t = grid
+            a = 2.0 * y / n
+            a_pad = np.concatenate([a, np.zeros(j_max + 1, complex)])
+            kk = np.arange(k_lo, k_hi + 1)
+            prod = (
+                a_pad[kk[None, :] + np.arange(j_max + 1)[:, None]]
+                * np.conj(a[kk])[None, :]
+            )
+            h = np.einsum("jk,jkd->jd", prod, t)
+            spec2 = np.zeros_like(spec)
+            spec2[0] = n * h[0].real  # mean drift: sum |A_k|^2 Re T_kk
+            spec2[1 : j_max + 1] = n * h[1:]
+            spec = spec + spec2
+    return spec
+
+
+def wave_forces(elevation, *, model, dt=None, second_order=True):
+    """Hull wave forces (surge force, heave force, pitch moment) from an elevation record.
+
+    ``F1 = IFFT(X(w) FFT(eta))`` with X interpolated linearly (zero above WAMIT's highest
+    frequency, held at the lowest below it), plus ``F2(t) = sum_k |A_k|^2 Re T_kk
+    + 2 Re sum_J H_J e^{i mu_J t}``, ``H_J = sum_K A_{J+K} A_K* T(w_{J+K}, w_K)``,
+    ``A_k = 2 rfft(eta)_k / n``, with difference frequencies up to ``WvHiCOffD``.
+
+    Parameters
+    ----------
+    elevation : xarray.DataArray
+        ``Wave1Elev`` on a uniform ``time`` from 0. [m]
+    model : path, Dataset or SurrogateModel
+        The surrogate model.
+    dt : float, optional
+        Output step [s] (spectral evaluation); default the record's step.
+    second_order : bool
+        Include the difference-frequency force.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``wave_force`` on (``time``, ``dof``) [N, N, N m].
+    """
+    m = load_model(model)
+    t = elevation["time"].values
+    dt_e = float(t[1] - t[0])
+    dt = dt_e if dt is None else float(dt)
+    f = _forces_on_grid(m, np.asarray(elevation.values, float), dt_e, dt, second_order)
+    time = np.arange(f.shape[0]) * dt
+    keep = time <= t[-1] + 1e-9
+    return xr.DataArray(
+        f[keep],
+        dims=("time", "dof"),
+        coords={"time": time[keep], "dof": ["surge", "heave", "pitch"]},
+        name="wave_force",
+        attrs={
+            "units": "N or N m",
+            "long_name": "hull wave force (surge, heave, pitch)",
+        },
+    )
+
+
+def _fine_n(n, dt_e, dt):
+    ratio = n * dt_e / dt
+    n_f = int(round(ratio))
+    if abs(ratio - n_f) > 1e-6 * max(1.0, ratio):
+        raise ValueError(
+            f"case dt = {dt} s must divide the elevation record length {n * dt_e} s "
+            f"(record step {dt_e} s) into whole steps"
+        )
+    return n_f
+
+
+def _record_key(m, eta, dt_e, dt, second_order):
+    h = hashlib.sha1(np.ascontiguousarray(eta).tobytes()).hexdigest()
+    return (m.hash, h, eta.size, round(dt_e, 12), round(dt, 12), bool(second_order))
+
+
+def _forces_on_grid(m, eta, dt_e, dt, second_order):
+    def make():
+        spec = _force_spectrum(m, eta, dt_e, second_order)
+        n_f = _fine_n(eta.size, dt_e, dt)
+        return np.fft.irfft(spec, n=n_f, axis=0) * (n_f / eta.size), spec
+
+    return _lru(
+        _FORCE_CACHE, _record_key(m, eta, dt_e, dt, second_order), make, size=6
+    )[0]
+
+
+def _spectrum_cached(m, eta, dt_e, dt, second_order):
+    _forces_on_grid(m, eta, dt_e, dt, second_order)
+    return _FORCE_CACHE[_record_key(m, eta, dt_e, dt, second_order)][1]
+
+
+# --------------------------------------------------------------------------------------
+# frequency-domain solution and drag linearisation
+# --------------------------------------------------------------------------------------
+def _base_impedance(m, w):
+    """Hull impedance without drag and TMD springs, cached per frequency grid."""
+
+    def make():
+        kr = m.radiation_kernel(w)  # (nw, 3, 3)
+        return (
+            -(w**2)[:, None, None] * m.mass_hull
+            + 1j * w[:, None, None] * (m.damping_hull + kr)
+            + m.stiffness_hull
+        )
+
+    key = ("z0", m.hash, hashlib.sha1(np.ascontiguousarray(w).tobytes()).hexdigest())
+    return _lru(_GRID_CACHE, key, make, size=8)
+
+
+def _hull_impedance(m, w, stiffness, damping, b_drag, locked=False):
+    """Condensed hull impedance Z (P, nw, 3, 3) and TMD factors r = u / (v q) (P, nw, 3).
+
+    ``locked``: TMDs rigidly fixed to the hull (their mass is in the hull mass), r = 0.
+    """
+    w2 = w**2
+    z0 = _base_impedance(m, w)
+    z = np.broadcast_to(z0, (stiffness.shape[0],) + z0.shape).copy()
+    z += 1j * w[None, :, None, None] * b_drag[:, None, :, :]
+    if locked:
+        return z, np.zeros(z.shape[:2] + (_N_TMD,))
+    zt = (
+        stiffness[:, None, :]
+        - w2[None, :, None] * m.m_tmd
+        + 1j * w[None, :, None] * damping[:, None, :]
+    )
+    r = w2[None, :, None] * m.m_tmd / zt  # u_i = r_i v_i.q
+    vv = np.einsum("id,ie->ide", m.v_tmd, m.v_tmd)
+    z -= np.einsum("pwi,i,ide->pwde", r * w2[None, :, None], m.m_tmd, vv)
+    return z, r
+
+
+def _solve_fd(m, w, spec, stiffness, damping, b_drag, locked=False):
+    z, r = _hull_impedance(m, w, stiffness, damping, b_drag, locked)
+    q = np.linalg.solve(z, np.broadcast_to(spec, z.shape[:2] + (3,))[..., None])[..., 0]
+    u = r * np.einsum("id,pwd->pwi", m.v_tmd, q)
+    return q, u
+
+
+def _linearise_drag(
+    m, w, spec, n, stiffness, damping, *, locked=False, n_iter=40, rtol=1e-4
+):
+    """Stochastic linearisation of AddBQuad for each parameter set: B_eq (P, 3, 3)."""
+    p = stiffness.shape[0]
+    if not np.any(m.bquad):
+        return np.zeros((p, 3, 3)), np.zeros((p, 3))
+    sel = w > 0
+    w, spec = w[sel], spec[sel]
+    sigma = np.full((p, 3), np.nan)
+    b_eq = np.zeros((p, 3, 3))
+    coef = np.sqrt(8.0 / np.pi)
+    for _ in range(n_iter):
+        q, _u = _solve_fd(m, w, spec, stiffness, damping, b_eq, locked)
+        s_new = (
+            np.sqrt(2.0 * np.sum(np.abs(1j * w[None, :, None] * q) ** 2, axis=1)) / n
+        )
+        s = s_new if np.isnan(sigma).all() else np.sqrt(sigma * s_new)
+        done = np.all(np.abs(s - sigma) <= rtol * np.maximum(s, 1e-12))
+        sigma = s
+        b_eq = coef * m.bquad[None, :, :] * sigma[:, None, :]
+        if done:
+            break
+    return b_eq, sigma
+
+
+def rao(omega, stiffness, damping, *, model, drag_damping=None, locked=False):
+    """Frequency-domain response per unit wave amplitude (first order) of the linear model.
+
+    Parameters
+    ----------
+    omega : array (n,)
+        Wave frequencies [rad s-1], > 0.
+    stiffness, damping : array (3,)
+        Constant TMD K [N m-1] and C [N s m-1].
+    model : path, Dataset or SurrogateModel
+    drag_damping : array (3, 3), optional
+        Linearised AddBQuad damping (default none).
+    locked : bool
+        TMDs locked to the hull.
+
+    Returns
+    -------
+    (hull, stroke) : complex arrays (n, 3)
+        Surge [m/m], heave [m/m], pitch [rad/m] and TMD strokes [m/m], convention
+        ``Re{RAO e^{i w t}}`` relative to the elevation at the PRP.
+    """
+    m = load_model(model)
+    w = np.atleast_1d(np.asarray(omega, float))
+    w_x, x = m.excitation
+    xi = np.stack(
+        [
+            np.interp(w, w_x, x[:, d].real) + 1j * np.interp(w, w_x, x[:, d].imag)
+            for d in range(_N_HULL)
+        ],
+        axis=1,
+    )
+    k = np.asarray(stiffness, float)[None]
+    c = np.asarray(damping, float)[None]
+    b = np.zeros((1, 3, 3)) if drag_damping is None else np.asarray(drag_damping)[None]
+    q, u = _solve_fd(m, w, xi, k, c, b, locked)
+    return q[0], u[0]
+
+
+# --------------------------------------------------------------------------------------
+# state space and exact modal discretisation
+# --------------------------------------------------------------------------------------
+def _state_space(m, stiffness, damping, b_drag):
+    """Continuous (A, B) of one parameter set; B maps generalised forces (6) to state."""
+    a_r, b_r, c_r = m.radiation
+    nr = a_r.shape[0]
+    n = 2 * _N_Q + nr
+    k6 = np.zeros((_N_Q, _N_Q))
+    b6 = np.zeros((_N_Q, _N_Q))
+    k6[:3, :3] = m.stiffness_hull
+    b6[:3, :3] = m.damping_hull + b_drag
+    k6[3:, 3:] = np.diag(stiffness)
+    b6[3:, 3:] = np.diag(damping)
+    minv = m.mass_inv
+    a = np.zeros((n, n))
+    a[:_N_Q, _N_Q : 2 * _N_Q] = np.eye(_N_Q)
+    a[_N_Q : 2 * _N_Q, :_N_Q] = -minv @ k6
+    a[_N_Q : 2 * _N_Q, _N_Q : 2 * _N_Q] = -minv @ b6
+    a[_N_Q : 2 * _N_Q, 2 * _N_Q :] = -minv[:, :3] @ c_r
+    a[2 * _N_Q :, _N_Q : _N_Q + 3] = b_r
+    a[2 * _N_Q :, 2 * _N_Q :] = a_r
+    b = np.zeros((n, _N_Q))
+    b[_N_Q : 2 * _N_Q] = minv
+    return a, b
+
+
+def _output_matrices(m, a, b, rows):
+    """Linear output rows (C, D) of the state and the hull force.
+
+    Row names: ``q0..q2`` (hull displacements), ``u0..u2`` (TMD strokes), ``ud0..ud2``
+    (stroke velocities), ``twr`` (inertial part of TwrBsMyt, ``-S x'' + Sx z'' - J th''``).
+    """
+    n = a.shape[0]
+    s_, sx, j_ = m.tower
+    c = np.zeros((len(rows), n))
+    d = np.zeros((len(rows), _N_HULL))
+    for r, name in enumerate(rows):
+        if name == "twr":
+            coef = np.array([-s_, sx, -j_])
+            c[r] = coef @ a[_N_Q : _N_Q + 3]
+            d[r] = coef @ b[_N_Q : _N_Q + 3, :_N_HULL]
+        elif name.startswith("ud"):
+            c[r, _N_Q + 3 + int(name[2])] = 1.0
+        elif name.startswith("u"):
+            c[r, 3 + int(name[1])] = 1.0
+        else:
+            c[r, int(name[1])] = 1.0
+    return c, d
+
+
+def _row_plan(m, names):
+    """Linear rows needed for the channels; TMD 3 mirrors TMD 2 (same x, same K and C)."""
+    mirror = {0: 0, 1: 1, 2: 1 if abs(m.x_tmd[2] - m.x_tmd[1]) < 1e-9 else 2}
+    rows = []
+
+    def need(r):
+        if r not in rows:
+            rows.append(r)
+
+    for name in names:
+        if name in ("PtfmSurge", "PtfmHeave", "PtfmPitch"):
+            need(f"q{('PtfmSurge', 'PtfmHeave', 'PtfmPitch').index(name)}")
+        elif name == "TwrBsMyt":
+            need("twr")
+            need("q2")
+        elif name.startswith("SStC"):
+            i = mirror[int(name[4]) - 1]
+            kind = name.split("_")[1]
+            if kind in ("ZQ", "Fzi"):
+                need(f"u{i}")
+            if kind in ("ZQD", "Fzi"):
+                need(f"ud{i}")
+    return rows, mirror
+
+
+@dataclass
+class _Modal:
+    lam: np.ndarray  # continuous eigenvalues kept (Im >= 0)
+    weight: np.ndarray  # 2 for complex pairs, 1 for real modes
+    vinv_b: np.ndarray  # (modes, n_in)
+    v_full: np.ndarray
+    vinv_full: np.ndarray
+    keep: np.ndarray
+    omega_max: float
+
+
+def _modal(a, b):
+    lam, v = np.linalg.eig(a)
+    vinv = np.linalg.inv(v)
+    keep = lam.imag >= 0
+    weight = np.where(lam.imag[keep] > 0, 2.0, 1.0)
+    return _Modal(
+        lam=lam[keep],
+        weight=weight,
+        vinv_b=(vinv @ b)[keep],
+        v_full=v,
+        vinv_full=vinv,
+        keep=keep,
+        omega_max=float(np.max(np.abs(lam.imag))),
+    )
+
+
+def _foh_filter(modal, u, dt, z0):
+    """Modal states of the exact first-order-hold recursion over the samples of ``u``.
+
+    Per mode ``z_{k+1} = mu z_k + (g0 - g1) w_k + g1 w_{k+1}`` with ``w = V^-1 B u``,
+    ``mu = exp(lam dt)``, ``g0 = (mu - 1)/lam``, ``g1 = (mu - 1 - lam dt)/(lam^2 dt)``:
+    one IIR filter per mode (``scipy.signal.lfilter``), ``z_0 = z0``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (modes, N)
+    """
+    lam = modal.lam
+    mu = np.exp(lam * dt)
+    g0 = (mu - 1.0) / lam
+    g1 = (mu - 1.0 - lam * dt) / (lam**2 * dt)
+    wu = modal.vinv_b[:, : u.shape[1]] @ u.T  # (M, N)
+    z = np.empty_like(wu)
+    for i in range(lam.size):
+        z[i] = scipy.signal.lfilter(
+            [g1[i], g0[i] - g1[i]], [1.0, -mu[i]], wu[i], zi=[z0[i] - g1[i] * wu[i, 0]]
+        )[0]
+    return z
+
+
+def _simulate_interval(modal, c_out, d_out, state0, u, dt, n_out, *, periodic_u=None):
+    """Exact FOH response over one interval of constant system.
+
+    state0 : physical state at the first sample (n,); u : (L, n_in) inputs at the samples,
+    where the last row may be the first input of the next interval; n_out : number of
+    samples to return. ``periodic_u`` (N, n_in): start instead in the periodic steady state
+    of this input (one period = N steps, wrapping to its first row).
+    Returns the outputs (n_out, n_y) and the physical state at sample ``len(u) - 1``.
+    """
+    if periodic_u is not None:
+        mu = np.exp(modal.lam * dt)
+        wrapped = np.vstack([periodic_u, periodic_u[:1]])
+        zp = _foh_filter(modal, wrapped, dt, np.zeros(mu.size, complex))[:, -1]
+        z0 = zp / (1.0 - mu ** periodic_u.shape[0])
+    else:
+        z0 = (modal.vinv_full @ state0)[modal.keep]
+    z = _foh_filter(modal, u, dt, z0)
+    cm = (c_out @ modal.v_full)[:, modal.keep] * modal.weight
+    y = (cm @ z[:, :n_out]).real.T
+    y += u[:n_out] @ d_out[:, : u.shape[1]].T
+    state_end = ((modal.v_full[:, modal.keep] * modal.weight) @ z[:, -1]).real
+    return y, state_end
+
+
+# --------------------------------------------------------------------------------------
+# schedule checks
+# --------------------------------------------------------------------------------------
+def _check_schedule(schedule, case_id="?"):
+    k = np.asarray(schedule["stiffness"].values, float)
+    c = np.asarray(schedule["damping"].values, float)
+    if k.ndim != 2 or k.shape[1] != _N_TMD:
+        raise ValueError(
+            f"case {case_id}: schedule stiffness must have shape (n, 3), got {k.shape}"
+        )
+    if not np.all(np.isfinite(k)) or np.any(k <= 0):
+        raise ValueError(
+            f"case {case_id}: TMD stiffness must be positive and finite [N m-1], got "
+            f"min {np.nanmin(k)!r}"
+        )
+    if not np.all(np.isfinite(c)) or np.any(c < 0):
+        raise ValueError(
+            f"case {case_id}: TMD damping must be non-negative and finite [N s m-1], got "
+            f"min {np.nanmin(c)!r}"
+        )
+    bad = ~(
+        np.isclose(k[:, 1], k[:, 2], rtol=1e-9)
+        & np.isclose(c[:, 1], c[:, 2], rtol=1e-9)
+    )
+    if np.any(bad):
+        i = int(np.argmax(bad))
+        raise ValueError(
+            f"case {case_id}: TMDs 2 and 3 must share K and C (the surrogate has no roll DOF; "
+            f"columns at y = +-44.8 m would make a roll moment), but at t = "
+            f"{float(schedule['time'][i])} s K = {k[i, 1]:.6g} / {k[i, 2]:.6g} N m-1, "
+            f"C = {c[i, 1]:.6g} / {c[i, 2]:.6g} N s m-1"
+        )
+    return k, c
+
+
+def _check_dt(omega_max, dt, case_id="?"):
+    if omega_max * dt >= np.pi:
+        raise ValueError(
+            f"case {case_id}: dt = {dt} s aliases the fastest mode ({omega_max:.4g} rad/s, "
+            f"period {2 * np.pi / omega_max:.4g} s); use dt < {np.pi / omega_max:.4g} s or a "
+            "softer TMD"
+        )
+
+
+# --------------------------------------------------------------------------------------
+# public API
+# --------------------------------------------------------------------------------------
+def _resolve_options(fidelity, second_order):
+    return True if second_order is None else bool(second_order)
+
+
+def _channels(channels):
+    if channels is None:
+        return list(CHANNELS)
+    unknown = [c for c in channels if c not in CHANNELS]
+    if unknown:
+        raise KeyError(f"unknown channel(s) {unknown}; known: {list(CHANNELS)}")
+    return list(channels)
+
+
+def _assemble(m, rows, y, names, mirror, k_t, c_t, eta_t):
+    """Channels from the linear rows: equilibrium, units, TwrBsMyt gravity part, Fzi.
+
+    y : (..., n_rows) row outputs; k_t, c_t : (..., 3) K and C at each sample.
+    """
+    s_, sx, _j = m.tower
+    q0 = m.equilibrium
+    data = {}
+    for name in names:
+        if name == "Wave1Elev":
+            data[name] = eta_t
+        elif name in ("PtfmSurge", "PtfmHeave"):
+            d = 0 if name == "PtfmSurge" else 1
+            data[name] = y[..., rows.index(f"q{d}")] + q0[d]
+        elif name == "PtfmPitch":
+            data[name] = np.rad2deg(y[..., rows.index("q2")] + q0[2])
+        elif name == "TwrBsMyt":
+            th = y[..., rows.index("q2")] + q0[2]
+            lin = y[..., rows.index("twr")]
+            data[name] = (
+                lin + m.g * (sx * np.cos(th) + s_ * np.sin(th))
+            ) / 1000.0  # kN m
+        else:
+            n = int(name[4]) - 1
+            i = mirror[n]
+            kind = name.split("_")[1]
+            if kind == "ZQ":
+                data[name] = y[..., rows.index(f"u{i}")]
+            elif kind == "ZQD":
+                data[name] = y[..., rows.index(f"ud{i}")]
+            else:
+                data[name] = (
+                    k_t[..., n] * y[..., rows.index(f"u{i}")]
+                    + c_t[..., n] * y[..., rows.index(f"ud{i}")]
+                )
+    return data
+
+
+_BUILD_KEYS = ("radiation_dt", "radiation_tmax", "heave_states", "surge_pitch_states")
+
+
+def _check_build(m, build):
+    """Build settings passed with the simulation options must match the model file's."""
+    for key, value in build.items():
+        if value is None:
+            continue
+        stored = m.ds.attrs.get(f"build_{key}")
+        if stored is None or not np.isclose(float(stored), float(value)):
+            raise ValueError(
+                f"the surrogate model was built with {key} = {stored!r}, but the options "
+                f"ask for {value!r}; rebuild results/model/surrogate.nc"
+            )
+
+
+def simulate(
+    case,
+    *,
+    model,
+    second_order=None,
+    initial_state="rest",
+    channels=None,
+    radiation_dt=None,
+    radiation_tmax=None,
+    heave_states=None,
+    surge_pitch_states=None,
+):
+    """Simulate one case with the surrogate (DESIGN §3).
+
+    Parameters
+    ----------
+    case : fowtwin.engines.Case
+        Elevation, TMD schedule (piecewise constant K, C; switch times rounded to the nearest
+        step), fidelity and dt. The case dt must divide the record length into whole steps.
+    model : path, xarray.Dataset or SurrogateModel
+        ``results/model/surrogate.nc`` (see :func:`load_model`).
+    second_order : bool, optional
+        Include the difference-frequency force; default True (both fidelities).
+    initial_state : {"rest", "periodic"}
+        Start at rest in the static equilibrium (as OpenFAST), or in the periodic steady state
+        of the record (constant schedules only; equals :func:`simulate_constant` with
+        ``initial_state="periodic"``).
+    channels : sequence of str, optional
+        Output channels (default all :data:`fowtwin.engines.CHANNELS`).
+    radiation_dt, radiation_tmax, heave_states, surge_pitch_states : optional
+        The ``engine.surrogate`` build settings; when given they must equal those the model
+        was built with (a stale model file is an error).
+
+    Returns
+    -------
+    xarray.Dataset
+        Channels on ``time`` [s]; attrs ``engine``, ``engine_version`` (fowtwin version +
+        model hash), ``fidelity``, ``fidelity_note``, ``case_id``, ``wave_forces``,
+        ``drag_linearisation``, ``drag_damping_diagonal``, ``initial_state``.
+
+    Raises
+    ------
+    ValueError
+        If the schedule breaks the shared K/C of TMDs 2 and 3, has K <= 0 or C < 0, the dt
+        aliases the fastest mode, ``initial_state`` is invalid, or the build settings differ.
+    """
+    return simulate_batch(
+        [case],
+        model=model,
+        second_order=second_order,
+        initial_state=initial_state,
+        channels=channels,
+        radiation_dt=radiation_dt,
+        radiation_tmax=radiation_tmax,
+        heave_states=heave_states,
+        surge_pitch_states=surge_pitch_states,
+    )[0]
+
+
+def simulate_batch(
+    cases,
+    *,
+    model,
+    second_order=None,
+    initial_state="rest",
+    channels=None,
+    radiation_dt=None,
+    radiation_tmax=None,
+    heave_states=None,
+    surge_pitch_states=None,
+):
+    """Simulate many cases (same options as :func:`simulate`); one Dataset per case.
+
+    Wave forces are computed once per distinct elevation record and reused, and system
+    decompositions once per distinct (K, C) set.
+    """
+    m = load_model(model)
+    _check_build(
+        m,
+        {
+            "radiation_dt": radiation_dt,
+            "radiation_tmax": radiation_tmax,
+            "heave_states": heave_states,
+            "surge_pitch_states": surge_pitch_states,
+        },
+    )
+    if initial_state not in ("rest", "periodic"):
+        raise ValueError(
+            f"initial_state must be 'rest' or 'periodic', got {initial_state!r}"
+        )
+    names = _channels(channels)
+    out = []
+    modal_cache = {}
+    for case in cases:
+        if not isinstance(case, Case):
+            raise TypeError(
+                f"expected a fowtwin.engines.Case, got {type(case).__name__}"
+            )
+        out.append(
+            _simulate_one(m, case, names, second_order, initial_state, modal_cache)
+        )
+    return out
+
+
+def _run_intervals(
+    m, f_full, n_steps, dt, starts, lengths, k_s, c_s, b_eq, rows, initial, cache, cid
+):
+    """Row outputs (n_steps, n_rows) of the piecewise-constant system (exact FOH)."""
+    u = f_full[:n_steps]
+    y = np.zeros((n_steps, len(rows)))
+    state = np.zeros(2 * _N_Q + m.radiation[0].shape[0])
+    for i0, length, kk, cc in zip(starts, lengths, k_s, c_s, strict=True):
+        if length == 0:
+            continue
+        key = (tuple(kk), tuple(cc), b_eq.tobytes(), tuple(rows))
+        if key not in cache:
+            a, b = _state_space(m, kk, cc, b_eq)
+            cache[key] = (_modal(a, b), _output_matrices(m, a, b, rows))
+        modal, (c_out, d_out) = cache[key]
+        _check_dt(modal.omega_max, dt, cid)
+        # include the next interval's first sample: the FOH ramp of the last step needs it
+        i1 = min(i0 + length + 1, n_steps)
+        pu = f_full if initial == "periodic" else None
+        yy, state = _simulate_interval(
+            modal, c_out, d_out, state, u[i0:i1], dt, length, periodic_u=pu
+        )
+        y[i0 : i0 + length] = yy
+    return y
+
+
+def _record(elevation, dt, duration=None):
+    t_e = elevation["time"].values
+    eta = np.asarray(elevation.values, float)
+    dt_e = float(t_e[1] - t_e[0])
+    tmax = float(t_e[-1] if duration is None else duration)
+    n_steps = int(np.floor(tmax / dt + 1e-9)) + 1
+    return t_e, eta, dt_e, n_steps
+
+
+def _drag(m, eta, dt_e, dt, so, k, c, locked=False):
+    spec = _spectrum_cached(m, eta, dt_e, dt, so)
+    w = 2 * np.pi * np.fft.rfftfreq(eta.size, dt_e)
+    band = np.flatnonzero(w <= m.excitation[0][-1] + 1e-9)
+    b_eq, _sig = _linearise_drag(m, w[band], spec[band], eta.size, k, c, locked=locked)
+    return b_eq, w[band], spec[band]
+
+
+def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
+    cid = case.case_id
+    so = _resolve_options(case.fidelity, second_order)
+    k_s, c_s = _check_schedule(case.schedule, cid)
+    dt = float(case.dt)
+    t_e, eta, dt_e, n_steps = _record(case.elevation, dt, case.tmax)
+    f = _forces_on_grid(m, eta, dt_e, dt, so)
+    time = np.arange(n_steps) * dt
+    st = case.schedule["time"].values
+    starts = np.clip(np.rint(st / dt).astype(int), 0, n_steps)
+    lengths = np.diff(np.append(starts, n_steps))
+    if initial_state == "periodic" and np.count_nonzero(lengths) > 1:
+        raise ValueError(
+            f"case {cid}: initial_state='periodic' needs a constant schedule; this one has "
+            f"{np.count_nonzero(lengths)} intervals"
+        )
+    # drag linearisation at the time-weighted mean setting, from the record's forces
+    wts = lengths / max(lengths.sum(), 1)
+    k_mean = (wts[:, None] * k_s).sum(0, keepdims=True)
+    c_mean = (wts[:, None] * c_s).sum(0, keepdims=True)
+    b_eq = _drag(m, eta, dt_e, dt, so, k_mean, c_mean)[0][0]
+    rows, mirror = _row_plan(m, names)
+    y = _run_intervals(
+        m,
+        f,
+        n_steps,
+        dt,
+        starts,
+        lengths,
+        k_s,
+        c_s,
+        b_eq,
+        rows,
+        initial_state,
+        modal_cache,
+        cid,
+    )
+    k_t = np.repeat(k_s, lengths, axis=0)
+    c_t = np.repeat(c_s, lengths, axis=0)
+    eta_t = np.interp(time, t_e, eta) if "Wave1Elev" in names else None
+    data = _assemble(m, rows, y, names, mirror, k_t, c_t, eta_t)
+    ds = xr.Dataset({n: ("time", data[n]) for n in names}, coords={"time": time})
+    ds.attrs.update(_attrs(m, case.fidelity, cid, so, initial_state))
+    ds.attrs["drag_damping_diagonal"] = np.diagonal(b_eq).tolist()
+    return ds
+
+
+def _attrs(m, fidelity, case_id, second_order, initial):
+    return {
+        "engine": ENGINE,
+        "engine_version": m.version,
+        "fidelity": fidelity,
+        "fidelity_note": FIDELITY_NOTES[fidelity],
+        "case_id": case_id,
+        "wave_forces": "first + second order (difference QTF)"
+        if second_order
+        else "first order",
+        "drag_linearisation": "stochastic, per case, at the time-weighted mean TMD setting",
+        "initial_state": initial,
+        "model_hash": m.hash,
+    }
+
+
+def simulate_constant(
+    elevation,
+    stiffness,
+    damping,
+    *,
+    model,
+    dt=0.05,
+    duration=None,
+    fidelity="full",
+    second_order=None,
+    channels=None,
+    initial_state="rest",
+    locked=False,
+):
+    """Many constant K/C parameter sets on one wave record at once (the GA batch path).
+
+    Exactly the linear model of :func:`simulate` (same forces, radiation fit, and drag
+    linearisation per set). ``initial_state="rest"`` runs the exact time-domain recursion
+    per set (equal to :func:`simulate` of each set); ``"periodic"`` solves the periodic
+    steady state in the frequency domain for all sets together (fastest; equal to
+    ``simulate(..., initial_state="periodic")``): right for long records, wrong for short
+    windows that start from rest.
+
+    Parameters
+    ----------
+    elevation : xarray.DataArray
+        ``Wave1Elev`` on a uniform ``time`` from 0. [m]
+    stiffness, damping : array-like, shape (P, 3)
+        K [N m-1] and C [N s m-1] of TMDs 1..3 for each of P parameter sets.
+    model : path, xarray.Dataset or SurrogateModel
+    dt : float
+        Output step [s]; must divide the record length into whole steps.
+    duration : float, optional
+        Output length [s]; default the record's.
+    fidelity : {"full", "simplified"}
+    second_order : bool, optional
+        Default as in :func:`simulate`.
+    channels : sequence of str, optional
+        Output channels (fewer is faster).
+    initial_state : {"rest", "periodic"}
+        See above.
+    locked : bool
+        TMDs locked to the hull (their mass rides along; strokes and forces are 0): the
+        model that equals the base deck (``initial_state="periodic"`` only).
+
+    Returns
+    -------
+    xarray.Dataset
+        Channels on (``case``, ``time``); ``stiffness``, ``damping`` on (``case``, ``tmd``);
+        ``drag_damping`` on (``case``, ``dof``); attrs as :func:`simulate`.
+
+    Raises
+    ------
+    ValueError
+        As :func:`simulate`, or if the shapes are not (P, 3).
+    """
+    m = load_model(model)
+    names = _channels(channels)
+    so = _resolve_options(fidelity, second_order)
+    if initial_state not in ("rest", "periodic"):
+        raise ValueError(
+            f"initial_state must be 'rest' or 'periodic', got {initial_state!r}"
+        )
+    if locked and initial_state != "periodic":
+        raise ValueError(
+            "locked TMDs are solved in the frequency domain only: "
+            "use initial_state='periodic'"
+        )
+    k = np.atleast_2d(np.asarray(stiffness, float))
+    c = np.atleast_2d(np.asarray(damping, float))
+    if k.shape != c.shape or k.shape[1] != _N_TMD:
+        raise ValueError(
+            f"stiffness and damping must both be (P, 3), got {k.shape}, {c.shape}"
+        )
+    sched = xr.Dataset(
+        {
+            "stiffness": (("case", "tmd"), k),
+            "damping": (("case", "tmd"), c),
+            "time": ("case", np.zeros(k.shape[0])),
+        }
+    )
+    _check_schedule(sched, "batch")
+    dt = float(dt)
+    t_e, eta, dt_e, n_steps = _record(elevation, dt, duration)
+    n = eta.size
+    n_f = _fine_n(n, dt_e, dt)
+    if not locked:
+        _check_dt(float(np.sqrt(k / m.m_tmd).max()), dt, "batch")
+    b_eq, wb, sb = _drag(m, eta, dt_e, dt, so, k, c, locked)
+    p = k.shape[0]
+    rows, mirror = _row_plan(m, names)
+    time = np.arange(n_steps) * dt
+    if initial_state == "rest":
+        f = _forces_on_grid(m, eta, dt_e, dt, so)
+        y = np.empty((p, n_steps, len(rows)))
+        cache = {}
+        for i in range(p):
+            y[i] = _run_intervals(
+                m,
+                f,
+                n_steps,
+                dt,
+                [0],
+                [n_steps],
+                k[i : i + 1],
+                c[i : i + 1],
+                b_eq[i],
+                rows,
+                "rest",
+                cache,
+                "batch",
+            )
+    else:
+        q, u = _solve_fd(m, wb, sb, k, c, b_eq, locked)
+        s_, sx, j_ = m.tower
+        nb = wb.size
+        full = np.zeros((p, n_f // 2 + 1), complex)
+        y = np.empty((p, n_steps, len(rows)))
+        for r, name in enumerate(rows):
+            if name == "twr":
+                x = (wb**2)[None, :] * (
+                    s_ * q[..., 0] - sx * q[..., 1] + j_ * q[..., 2]
+                )
+            elif name.startswith("ud"):
+                x = 1j * wb[None, :] * u[..., int(name[2])]
+            elif name.startswith("u"):
+                x = u[..., int(name[1])]
+            else:
+                x = q[..., int(name[1])]
+            full[:, :nb] = x
+            y[..., r] = np.fft.irfft(full, n=n_f, axis=1)[:, :n_steps] * (n_f / n)
+    eta_t = np.broadcast_to(np.interp(time, t_e, eta), (p, n_steps))
+    data = _assemble(m, rows, y, names, mirror, k[:, None, :], c[:, None, :], eta_t)
+    data = {
+        name: (("case", "time"), np.ascontiguousarray(v)) for name, v in data.items()
+    }
+    ds = xr.Dataset(
+        data,
+        coords={
+            "case": np.arange(p),
+            "time": np.arange(n_steps) * dt,
+            "tmd": np.array(TMDS),
+        },
+    )
+    ds["stiffness"] = (("case", "tmd"), k)
+    ds["damping"] = (("case", "tmd"), c)
+    ds["drag_damping"] = (
+        ("case", "dof"),
+        np.diagonal(b_eq, axis1=1, axis2=2),
+        {"units": "SI", "long_name": "linearised AddBQuad damping (diagonal)"},
+    )
+    ds.attrs.update(_attrs(m, fidelity, "batch", so, initial_state))
+    ds.attrs["tmd_locked"] = int(bool(locked))
+    ds.attrs["method"] = (
+        "time domain, exact FOH per set"
+        if initial_state == "rest"
+        else "frequency domain (periodic steady state), exact per parameter set"
+    )
+    return ds

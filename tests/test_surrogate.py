@@ -1,0 +1,315 @@
+"""Tests of the surrogate engine (fowtwin.engines.surrogate)."""
+
+import numpy as np
+import pytest
+import scipy.integrate
+import xarray as xr
+from _surrogate_model import built_model
+
+from fowtwin import tmd
+from fowtwin.engines import CHANNELS, Case, constant_schedule, make_schedule
+from fowtwin.engines import surrogate as sg
+
+M_TMD = 686000.0
+
+
+@pytest.fixture(scope="module")
+def model():
+    return sg.load_model(built_model())
+
+
+@pytest.fixture(scope="module")
+def linear_model():
+    """The model without quadratic drag (exactly linear, for transfer-function checks)."""
+    ds = built_model().copy(deep=True)
+    ds["quadratic_damping"][:] = 0.0
+    ds.attrs["model_hash"] = ds.attrs["model_hash"] + "-nodrag"
+    return sg.load_model(ds)
+
+
+def random_record(duration, dt, hs=6.3, tp=11.46, seed=3):
+    """A periodic random-phase JONSWAP-like record on the FFT grid of its own length."""
+    rng = np.random.default_rng(seed)
+    n = int(round(duration / dt))
+    f = np.fft.rfftfreq(n, dt)
+    fp = 1 / tp
+    s = np.zeros_like(f)
+    band = (f > 0.04) & (f < 0.3)
+    s[band] = f[band] ** -5 * np.exp(-1.25 * (fp / f[band]) ** 4)
+    s *= (hs / 4) ** 2 / (s.sum() * (f[1] - f[0]))
+    amp = np.sqrt(2 * s * (f[1] - f[0]))
+    y = amp * np.exp(1j * rng.uniform(0, 2 * np.pi, f.size)) * n / 2
+    eta = np.fft.irfft(y, n)
+    return xr.DataArray(
+        eta, dims="time", coords={"time": np.arange(n) * dt}, name="Wave1Elev"
+    )
+
+
+def sinusoid(omega, amplitude, n_periods, steps_per_period):
+    period = 2 * np.pi / omega
+    dt = period / steps_per_period
+    t = np.arange(n_periods * steps_per_period) * dt
+    return xr.DataArray(
+        amplitude * np.cos(omega * t), dims="time", coords={"time": t}
+    ), dt
+
+
+def tuned(period, zeta):
+    k = tmd.stiffness_from_period(period, M_TMD)
+    return np.full(3, k), np.full(3, tmd.damping_from_ratio(zeta, k, M_TMD))
+
+
+def fit_harmonic(t, y, omega):
+    basis = np.stack([np.cos(omega * t), -np.sin(omega * t), np.ones_like(t)], axis=1)
+    coef = np.linalg.lstsq(basis, y, rcond=None)[0]
+    return coef[0] + 1j * coef[1]
+
+
+@pytest.mark.parametrize("period", [7.0, 11.46, 20.0, 28.0])
+def test_rao_equals_time_domain_single_sinusoid(linear_model, period):
+    """Frequency-domain RAO of the same coefficients = TD steady response within 1 %."""
+    omega = 2 * np.pi / period
+    eta, dt = sinusoid(omega, 1.0, 12, 200)
+    k, c = tuned(25.0, 0.1)
+    case = Case(elevation=eta, schedule=constant_schedule(k, c), dt=dt)
+    res = sg.simulate(
+        case, model=linear_model, second_order=False, initial_state="periodic"
+    )
+    hull, stroke = sg.rao([omega], k, c, model=linear_model)
+    t = res.time.values
+    q0 = linear_model.equilibrium
+    got = {
+        "surge": fit_harmonic(t, res.PtfmSurge.values - q0[0], omega),
+        "heave": fit_harmonic(t, res.PtfmHeave.values - q0[1], omega),
+        "pitch": fit_harmonic(t, np.deg2rad(res.PtfmPitch.values) - q0[2], omega),
+        "stroke": fit_harmonic(t, res.SStC1_ZQ.values, omega),
+    }
+    want = {
+        "surge": hull[0, 0],
+        "heave": hull[0, 1],
+        "pitch": hull[0, 2],
+        "stroke": stroke[0, 0],
+    }
+    for name in got:
+        assert abs(got[name] - want[name]) <= 0.01 * abs(want[name]), name
+
+
+def test_time_domain_equals_frequency_domain_batch(model):
+    eta = random_record(1200.0, 0.1)
+    k, c = tuned(28.5, 0.15)
+    case = Case(elevation=eta, schedule=constant_schedule(k, c), dt=0.05)
+    td = sg.simulate(case, model=model, initial_state="periodic")
+    fd = sg.simulate_constant(
+        eta, [k, k * 1.5], [c, c], model=model, dt=0.05, initial_state="periodic"
+    )
+    rest = sg.simulate_constant(eta, [k, k * 1.5], [c, c], model=model, dt=0.05)
+    one = sg.simulate(case, model=model)
+    np.testing.assert_allclose(rest.PtfmPitch.isel(case=0), one.PtfmPitch, rtol=1e-10)
+    for name in (
+        "PtfmSurge",
+        "PtfmHeave",
+        "PtfmPitch",
+        "TwrBsMyt",
+        "SStC2_ZQ",
+        "SStC1_Fzi",
+    ):
+        a = td[name].values
+        b = fd[name].isel(case=0).values
+        assert np.max(np.abs(a - b)) < 2e-3 * np.std(b), name
+    assert not np.allclose(fd.PtfmPitch[0], fd.PtfmPitch[1])
+
+
+def test_piecewise_schedule_matches_independent_integrator(linear_model):
+    """Exact FOH per interval vs DOP853 on the same equations with the same switches."""
+    eta = random_record(300.0, 0.1, seed=5)
+    k1, c1 = tuned(20.0, 0.05)
+    k2, c2 = tuned(10.0, 0.3)
+    sched = make_schedule([0.0, 100.0, 200.0], [k1, k2, k1 * 2], [c1, c2, c1])
+    case = Case(elevation=eta, schedule=sched, dt=0.1)
+    res = sg.simulate(case, model=linear_model, second_order=False)
+    f = sg.wave_forces(eta, model=linear_model, dt=0.1, second_order=False)
+    tf, ff = f.time.values, f.values
+    zero = np.zeros((3, 3))
+    systems = [
+        sg._state_space(linear_model, k, c, zero)
+        for k, c in ((k1, c1), (k2, c2), (k1 * 2, c1))
+    ]
+    state = np.zeros(systems[0][0].shape[0])
+    pitch = []
+    for i, (a, b) in enumerate(systems):
+        t0, t1 = 100.0 * i, min(100.0 * (i + 1), tf[-1])
+
+        def rhs(t, s, a=a, b=b):
+            force = np.array([np.interp(t, tf, ff[:, d]) for d in range(3)])
+            return a @ s + b[:, :3] @ force
+
+        te = tf[(tf >= t0 - 1e-9) & (tf <= t1 + 1e-9)]
+        sol = scipy.integrate.solve_ivp(
+            rhs,
+            (t0, t1),
+            state,
+            method="DOP853",
+            t_eval=te,
+            rtol=1e-9,
+            atol=1e-12,
+            max_step=0.1,
+        )
+        state = sol.y[:, -1]
+        pitch.append(sol.y[2, :-1] if i < 2 else sol.y[2])
+    ref = np.rad2deg(np.concatenate(pitch) + linear_model.equilibrium[2])
+    got = res.PtfmPitch.values[: ref.size]
+    assert np.max(np.abs(got - ref)) < 1e-4 * np.std(ref)
+
+
+def test_identical_intervals_equal_one_interval(model):
+    eta = random_record(400.0, 0.1, seed=2)
+    k, c = tuned(15.0, 0.2)
+    one = sg.simulate(
+        Case(elevation=eta, schedule=constant_schedule(k, c), dt=0.1), model=model
+    )
+    split = sg.simulate(
+        Case(elevation=eta, schedule=make_schedule([0, 123.4, 250], k, c), dt=0.1),
+        model=model,
+    )
+    for name in CHANNELS:
+        np.testing.assert_allclose(split[name], one[name], rtol=1e-9, atol=1e-9)
+
+
+def test_stiff_tmd_behaves_as_locked_mass(model):
+    eta = random_record(1200.0, 0.05, seed=7)
+    k = np.full(3, M_TMD * 50.0**2)  # 50 rad/s, far above every hull mode
+    c = np.full(3, tmd.damping_from_ratio(0.05, k[0], M_TMD))
+    case = Case(elevation=eta, schedule=constant_schedule(k, c), dt=0.05)
+    td = sg.simulate(case, model=model, initial_state="periodic")
+    locked = sg.simulate_constant(
+        eta, [k], [c], model=model, dt=0.05, locked=True, initial_state="periodic"
+    )
+    for name in ("PtfmSurge", "PtfmHeave", "PtfmPitch", "TwrBsMyt"):
+        a, b = td[name].values, locked[name].isel(case=0).values
+        assert np.std(a) == pytest.approx(np.std(b), rel=5e-3), name
+    assert np.std(td.SStC1_ZQ) < 1e-3 * np.std(td.PtfmHeave)
+
+
+def test_state_space_poles_match_added_mass_periods(model):
+    """Poles of the ERA state space (stiff TMDs) vs det(K - w^2 (M + A(w))) = 0."""
+    ds = built_model()
+    k = np.full(3, M_TMD * 60.0**2)
+    a, _b = sg._state_space(model, k, np.zeros(3), np.zeros((3, 3)))
+    lam, vec = np.linalg.eig(a)
+    for d, dof in ((1, "heave"), (2, "pitch")):
+        mode = np.argmax(np.abs(vec[d]) * (lam.imag > 0.1))
+        period = 2 * np.pi / lam[mode].imag
+        ref = float(ds.natural_period_locked.sel(dof=dof))
+        assert period == pytest.approx(ref, rel=0.01), dof
+
+
+def test_first_order_force_of_a_sinusoid(model):
+    omega = 0.5  # a WAMIT frequency
+    eta, dt = sinusoid(omega, 2.0, 8, 100)
+    f = sg.wave_forces(eta, model=model, second_order=False)
+    w_x, x = model.excitation
+    xk = x[np.argmin(np.abs(w_x - omega))]
+    t = f.time.values
+    for d in range(3):
+        ref = 2.0 * np.abs(xk[d]) * np.cos(omega * t + np.angle(xk[d]))
+        np.testing.assert_allclose(f.values[:, d], ref, atol=1e-5 * np.abs(ref).max())
+
+
+def test_second_order_force_of_a_bichromatic_wave(model):
+    """Difference-frequency force of two components on QTF grid frequencies (0.6, 0.5)."""
+    dt, n = 2 * np.pi / 0.05 / 400, 400  # record length 2 pi / 0.05 s
+    t = np.arange(n) * dt
+    a1, a2, w1, w2 = 1.5, 2.0, 0.6, 0.5
+    eta = xr.DataArray(
+        a1 * np.cos(w1 * t) + a2 * np.cos(w2 * t), dims="time", coords={"time": t}
+    )
+    f2 = (
+        sg.wave_forces(eta, model=model).values
+        - sg.wave_forces(eta, model=model, second_order=False).values
+    )
+    w_q, q = model.qtf
+    i1, i2 = np.argmin(np.abs(w_q - w1)), np.argmin(np.abs(w_q - w2))
+    for d in range(3):
+        ref = (
+            a1**2 * q[i1, i1, d].real
+            + a2**2 * q[i2, i2, d].real
+            + 2 * (a1 * a2 * q[i1, i2, d] * np.exp(1j * (w1 - w2) * t)).real
+        )
+        # QTF grid periods are printed to 5 digits: the grid is 2e-5 rad/s off 0.6 / 0.5
+        np.testing.assert_allclose(f2[:, d], ref, atol=5e-4 * np.abs(ref).max())
+
+
+def bad_schedule(k, c):
+    return xr.Dataset(
+        {
+            "stiffness": (("time", "tmd"), np.atleast_2d(k)),
+            "damping": (("time", "tmd"), np.atleast_2d(c)),
+        },
+        coords={"time": [0.0], "tmd": [1, 2, 3]},
+    )
+
+
+def test_rejects_columns_2_and_3_with_different_settings(model):
+    eta = random_record(100.0, 0.1)
+    case = Case(elevation=eta, schedule=make_schedule([0], [1e5, 1e5, 2e5], [1e4] * 3))
+    with pytest.raises(ValueError, match="TMDs 2 and 3 must share K and C"):
+        sg.simulate(case, model=model)
+
+
+def test_rejects_non_positive_stiffness(model):
+    eta = random_record(100.0, 0.1)
+    case = Case(elevation=eta, schedule=bad_schedule([0.0] * 3, [1e4] * 3))
+    with pytest.raises(ValueError, match="stiffness must be positive"):
+        sg.simulate(case, model=model)
+    with pytest.raises(ValueError, match="stiffness must be positive"):
+        sg.simulate_constant(eta, [[-1.0] * 3], [[0.0] * 3], model=model, dt=0.1)
+
+
+def test_rejects_a_dt_that_aliases_the_fastest_mode(model):
+    eta = random_record(100.0, 0.1)
+    k = np.full(3, M_TMD * 40.0**2)  # 40 rad/s: dt 0.1 s puts it above Nyquist
+    case = Case(elevation=eta, schedule=constant_schedule(k, np.zeros(3)), dt=0.1)
+    with pytest.raises(ValueError, match="aliases the fastest mode"):
+        sg.simulate(case, model=model)
+
+
+def test_rejects_periodic_start_with_a_varying_schedule(model):
+    eta = random_record(100.0, 0.1)
+    case = Case(
+        elevation=eta,
+        schedule=make_schedule([0, 50], [[1e5] * 3, [2e5] * 3], [1e4] * 3),
+    )
+    with pytest.raises(ValueError, match="constant schedule"):
+        sg.simulate(case, model=model, initial_state="periodic")
+
+
+def test_output_schema_and_determinism(model):
+    eta = random_record(200.0, 0.1)
+    k, c = tuned(20.0, 0.1)
+    case = Case(
+        elevation=eta, schedule=constant_schedule(k, c), dt=0.05, duration=150.0
+    )
+    a = sg.simulate(case, model=model)
+    b = sg.simulate_batch([case, case], model=model)
+    assert list(a.data_vars) == list(CHANNELS)
+    assert a.time.values[-1] == pytest.approx(150.0)
+    assert a.attrs["engine"] == "surrogate"
+    assert model.hash in a.attrs["engine_version"]
+    assert a.attrs["case_id"] == case.case_id
+    assert a.attrs["fidelity"] == "full"
+    xr.testing.assert_identical(a, b[0])
+    xr.testing.assert_identical(b[0], b[1])
+    simple = sg.simulate(
+        Case(
+            elevation=eta,
+            schedule=constant_schedule(k, c),
+            fidelity="simplified",
+            dt=0.05,
+        ),
+        model=model,
+    )
+    assert simple.attrs["fidelity"] == "simplified"
+    with pytest.raises(ValueError, match="rebuild"):
+        sg.simulate(case, model=model, heave_states=3)
+    sg.simulate(case, model=model, heave_states=8, radiation_dt=0.2)
+    np.testing.assert_allclose(a.SStC2_ZQ, a.SStC3_ZQ)

@@ -1,0 +1,21 @@
+# Engine stage (DESIGN section 3): the built-in surrogate's model, built from the base deck.
+
+
+rule build_surrogate:
+    output:
+        model="results/model/surrogate.nc",
+    log:
+        "logs/engine/build_surrogate.log",
+    params:
+        deck_dir=config["engine"]["deck_dir"],
+        tmd_mass=config["tmd"]["mass"],
+        stc_files=config["tmd"]["stc_files"],
+        surrogate=config["engine"]["surrogate"],
+        provenance=prov("engine", "tmd"),
+    script:
+        "../../scripts/build_surrogate.py"
+
+
+rule engine:
+    input:
+        rules.build_surrogate.output,
