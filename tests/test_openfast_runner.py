@@ -324,3 +324,36 @@ def test_config_rejects_openfast_without_executable(base_config, tmp_path, monke
     assert cfg["engine"]["openfast"]["timeout_s"] > 0
     base_config["engine"] = {"name": "auto"}
     validate_config(base_config)  # auto falls back at run time, no config error
+
+
+# --- the runs.smk rule -----------------------------------------------------------------------
+
+
+@pytest.mark.slow
+def test_simulate_case_rule_runs_a_case_file(tmp_path):
+    from workflow.conftest import TINY, run_snakemake  # tests/ is on sys.path
+
+    from fowtwin.engines import case_to_dataset
+    from fowtwin.io import read_dataset, write_dataset
+
+    exe = _fake(tmp_path)
+    wd = tmp_path / "wd"
+    case = _case(scheduled=True)
+    write_dataset(case_to_dataset(case), wd / "results" / "cases" / "demo.nc")
+    extra = tmp_path / "openfast.yaml"
+    extra.write_text(f"engine:\n  name: openfast\n  openfast:\n    executable: {exe}\n")
+    run_snakemake(
+        wd,
+        "--configfile",
+        str(TINY),
+        str(extra),
+        "--cores",
+        "1",
+        "results/runs/demo.nc",
+    )
+    ds = read_dataset(wd / "results" / "runs" / "demo.nc")
+    assert ds.attrs["engine"] == "openfast" and ds.attrs["case_id"] == case.case_id
+    assert "config_sha256" in ds.attrs and set(CHANNELS) <= set(ds.data_vars)
+    folder = wd / "results" / "runs" / "openfast" / case.case_id
+    assert (folder / "fowtwin_done.json").is_file()
+    assert (wd / "logs" / "runs" / "simulate_case" / "demo.log").is_file()
