@@ -126,3 +126,48 @@ def test_moving_average():
     x = np.arange(10.0)
     np.testing.assert_allclose(postpro.moving_average(x, 3)[1:-1], x[1:-1])
     assert postpro.moving_average(x, 1).tolist() == x.tolist()
+
+
+def _fake_runs(test_ds):
+    # three "controllers" whose responses are known multiples of one linear response
+    from scipy.signal import lfilter
+
+    eta = test_ds["Wave1Elev"].values
+    base = lfilter([0.05], [1, -0.95], eta)
+    runs = {}
+    for name, gain in (("fixed", 1.0), ("cssc", 1.2), ("fssc", 0.9)):
+        runs[name] = xr.Dataset(
+            {
+                "Wave1Elev": ("time", eta, {"units": "m"}),
+                "PtfmHeave": ("time", gain * base, {"units": "m"}),
+                "PtfmPitch": ("time", 2 * gain * base, {"units": "degree"}),
+                "TwrBsMyt": ("time", 1e4 * gain * base, {"units": "kN m"}),
+            },
+            coords={"time": test_ds["time"].values},
+        )
+    return runs
+
+
+def test_response_dataset_ratios_and_table(test_ds):
+    resp = postpro.response_dataset(_fake_runs(test_ds), test_ds, segment_s=300, bin_width=0.01)
+    assert resp["rao_PtfmPitch"].attrs["units"] == "degree2 m-2"
+    ratio = resp["bin_ratio"]
+    for comp, expected in (("cssc/fixed", 1.44), ("fssc/fixed", 0.81), ("fssc/cssc", 0.81 / 1.44)):
+        vals = ratio.sel(comparison=comp).values
+        finite = vals[np.isfinite(vals)]
+        assert finite.size > 10
+        np.testing.assert_allclose(finite, expected, rtol=1e-9)
+    table = postpro.weighted_table(resp)
+    assert list(table["DOF"]) == ["PtfmHeave", "PtfmPitch", "TwrBsMyt", "Average"]
+    np.testing.assert_allclose(table.drop(columns="DOF").values, 0.81 / 1.44, rtol=1e-9)
+    # each block has its own valid band: the calmer block's band ends at a higher frequency
+    valid = np.isfinite(resp["bin_ratio"].sel(comparison="fssc/cssc", dof="PtfmHeave"))
+    f_top = [float(resp["bin"][valid.sel(sea_state=s)].max()) for s in ("A", "B")]
+    assert f_top[0] > f_top[1]
+
+
+def test_steepness_dataset(test_ds):
+    st = postpro.steepness_dataset(test_ds, window=20)
+    assert st.sizes["wave"] > 100
+    assert np.all(st["steepness"] > 0) and float(st["steepness"].max()) < 0.15
+    assert st["height_fit"].size == 3

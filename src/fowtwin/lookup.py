@@ -153,3 +153,249 @@ def interpolate_damping(te, table):
         table["Te"].values[order],
         table["damping"].values[order],
     )
+
+
+class PitchObjective:
+    """Batch fitness of TMD damping ratios on one sea-state block's wave region.
+
+    For each ζ of a population, the three TMDs get K = ω_e² m (eq. 8) from the block's T_e
+    and C = 2ζ√(Km) (eq. 9); the simplified model runs the selected region (ramp-in
+    included) and the fitness is the standard deviation of the chosen channel after the ramp
+    (PtfmPitch by default; a weighted sum of several channels' standard deviations if
+    ``weights`` names more than one).
+
+    Parameters
+    ----------
+    elevation : xarray.DataArray
+        The region's wave elevation, time from 0 at the region start. [m]
+    analysis_start : float
+        Time within the region from which the response is scored. [s]
+    te : float
+        Block period T_e. [s]
+    mass : float
+        TMD mass. [kg]
+    simulate : callable
+        ``simulate(elevation, stiffness (P, 3), damping (P, 3)) -> Dataset`` with channels
+        on (``case``, ``time``) — the surrogate's batch path or a wrapper over another engine.
+    weights : Mapping
+        Channel -> weight of its standard deviation. [channel unit]^-1
+    """
+
+    def __init__(self, elevation, *, analysis_start, te, mass, simulate, weights=None):
+        self.elevation = elevation
+        self.analysis_start = float(analysis_start)
+        self.stiffness = (2 * np.pi / te) ** 2 * mass
+        self.mass = float(mass)
+        self.simulate = simulate
+        self.weights = dict(weights or {"PtfmPitch": 1.0})
+
+    def __call__(self, genes):
+        zeta = np.atleast_2d(np.asarray(genes, dtype=float))[:, 0]
+        k = np.full((zeta.size, 3), self.stiffness)
+        c = 2 * zeta[:, None] * np.sqrt(k * self.mass)
+        out = self.simulate(self.elevation, k, c)
+        after = out["time"].values >= self.analysis_start
+        fitness = np.zeros(zeta.size)
+        for name, w in self.weights.items():
+            x = out[name].transpose("case", "time").values[:, after]
+            fitness += w * x.std(axis=1)
+        return fitness
+
+
+def region_elevation(train, region):
+    """The region's elevation as a record starting at time 0 (for an engine case). [m]"""
+    t = train["time"].values
+    sel = (t >= region["start"] - 1e-9) & (t <= region["end"] + 1e-9)
+    eta = train["Wave1Elev"].values[sel]
+    dt = float(t[1] - t[0])
+    return xr.DataArray(
+        eta, coords={"time": np.arange(eta.size) * dt}, dims="time", name="Wave1Elev"
+    )
+
+
+def ga_evaluator(
+    inputs,
+    *,
+    sea_state,
+    n_waves,
+    ramp_s,
+    mass,
+    dt,
+    fidelity="simplified",
+    weights=None,
+    engine="surrogate",
+):
+    """Evaluator factory of the lookup GA (``"fowtwin.lookup:ga_evaluator"``).
+
+    Parameters
+    ----------
+    inputs : Mapping
+        ``train`` (the block's wave train) and, for the surrogate, ``model``
+        (``results/model/surrogate.nc``).
+    sea_state : str
+        Block name (for messages).
+    n_waves, ramp_s
+        x_w and T_ramp of :func:`select_wave_region`.
+    mass : float
+        TMD mass. [kg]
+    dt : float
+        Engine time step. [s]
+    fidelity : {"simplified", "full"}
+        Model fidelity (the study uses its simplified model for the lookup).
+    weights : Mapping, optional
+        Channel weights of the fitness (default PtfmPitch only).
+    engine : {"surrogate"}
+        Engine of the evaluation (OpenFAST populations run one job per individual through the
+        workflow's fan-out instead).
+
+    Returns
+    -------
+    PitchObjective
+    """
+    from fowtwin.io import read_dataset
+
+    train = read_dataset(inputs["train"], required=["Wave1Elev"])
+    eta, t = train["Wave1Elev"].values, train["time"].values
+    region = select_wave_region(eta, t, n_waves=n_waves, ramp_s=ramp_s)
+    te = block_period(eta, t)
+    elevation = region_elevation(train, region)
+    if engine != "surrogate":
+        raise ValueError(
+            f"the batch lookup evaluator runs the surrogate, not {engine!r}"
+        )
+    from fowtwin.engines.surrogate import load_model, simulate_constant
+
+    model = load_model(inputs["model"])
+    channels = sorted(set(weights or {"PtfmPitch": 1.0}))
+
+    def simulate(elev, k, c):
+        return simulate_constant(
+            elev, k, c, model=model, dt=dt, fidelity=fidelity, channels=channels
+        )
+
+    return PitchObjective(
+        elevation,
+        analysis_start=region["analysis_start"] - region["start"],
+        te=te,
+        mass=mass,
+        simulate=simulate,
+        weights=weights,
+    )
+
+
+def ga_problem(
+    sea_state,
+    train_path,
+    model_path,
+    *,
+    ga_settings,
+    generations,
+    n_waves,
+    ramp_s,
+    mass,
+    dt,
+    fidelity="simplified",
+    weights=None,
+    zeta_bounds=(0.0, 1.0),
+):
+    """A GA problem entry (for the workflow's ``GA_PROBLEMS``) finding ζ of one block.
+
+    Returns
+    -------
+    dict
+        ``problem``, ``evaluator`` (``"fowtwin.lookup:ga_evaluator"``), ``inputs`` and
+        ``options``, as :func:`fowtwin.detection.ga_problem`.
+    """
+    from fowtwin.ga import problem_settings
+
+    genes = {
+        "zeta": {
+            "low": float(zeta_bounds[0]),
+            "high": float(zeta_bounds[1]),
+            "units": "1",
+        }
+    }
+    return {
+        "problem": problem_settings(genes, ga_settings, generations=generations),
+        "evaluator": "fowtwin.lookup:ga_evaluator",
+        "inputs": {"train": str(train_path), "model": str(model_path)},
+        "options": {
+            "sea_state": sea_state,
+            "n_waves": int(n_waves),
+            "ramp_s": float(ramp_s),
+            "mass": float(mass),
+            "dt": float(dt),
+            "fidelity": fidelity,
+            "weights": dict(weights) if weights else None,
+        },
+    }
+
+
+def region_dataset(train, region, *, sea_state):
+    """The block train with the lookup region marked (fig. 8).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``Wave1Elev`` on ``time`` and the region bounds and H_max as scalar attrs-bearing
+        variables ``region_start``, ``analysis_start``, ``region_end`` [s], ``Hmax`` [m].
+    """
+    ds = train[["Wave1Elev"]].copy()
+    ds["region_start"] = (
+        (),
+        region["start"],
+        {"units": "s", "long_name": "start of the simulated region (ramp included)"},
+    )
+    ds["analysis_start"] = (
+        (),
+        region["analysis_start"],
+        {"units": "s", "long_name": "start of the x_w analysed waves"},
+    )
+    ds["region_end"] = (
+        (),
+        region["end"],
+        {"units": "s", "long_name": "end of the x_w analysed waves"},
+    )
+    ds["Hmax"] = ((), region["hmax"])
+    ds["hmax_time"] = (
+        (),
+        region["hmax_time"],
+        {"units": "s", "long_name": "crest time of the largest wave"},
+    )
+    ds.attrs.update(sea_state=sea_state, n_waves=region["n_waves"])
+    return ds
+
+
+def build_lookup(best, trains, *, mass):
+    """The lookup table from the GA results and block trains of every sea state.
+
+    Parameters
+    ----------
+    best : Mapping
+        Sea-state name -> GA result dataset (``best.nc``: ``ga_best_genes`` on ``gene``).
+    trains : Mapping
+        Sea-state name -> block train dataset (``Wave1Elev`` on ``time``).
+    mass : float
+        TMD mass. [kg]
+
+    Returns
+    -------
+    xarray.Dataset
+        :func:`lookup_table` plus ``fitness`` (the GA's best objective) per sea state.
+    """
+    names = list(best)
+    te = [
+        block_period(trains[s]["Wave1Elev"].values, trains[s]["time"].values)
+        for s in names
+    ]
+    zeta = [float(best[s]["ga_best_genes"].sel(gene="zeta")) for s in names]
+    table = lookup_table(names, te, zeta, mass=mass)
+    table["fitness"] = (
+        "sea_state",
+        [float(best[s]["ga_best_fitness"]) for s in names],
+        {
+            "units": "1",
+            "long_name": "best lookup-GA objective (std of the scored channels)",
+        },
+    )
+    return table

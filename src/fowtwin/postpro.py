@@ -235,3 +235,263 @@ def energy_weighted_mean(ratio, period, *, axis=-1):
     den = np.where(valid, w, 0.0).sum(axis)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(den > 0, num / den, np.nan)
+
+
+#: Degrees of freedom compared in figs 15-18 and Table 7 (OpenFAST channel names).
+DOFS = ("PtfmHeave", "PtfmPitch", "TwrBsMyt")
+
+#: Controller comparisons of figs 16 and 18: (name, numerator, denominator).
+COMPARISONS = (
+    ("cssc/fixed", "cssc", "fixed"),
+    ("fssc/fixed", "fssc", "fixed"),
+    ("fssc/cssc", "fssc", "cssc"),
+)
+
+
+def response_dataset(
+    runs,
+    test,
+    *,
+    dofs=DOFS,
+    segment_s=600.0,
+    threshold=0.05,
+    bin_width=0.005,
+    skip_s=0.0,
+):
+    """RAOs, bin areas and controller ratios per sea-state block of one test (figs 15-16, 18).
+
+    Each response is split among the blocks with :func:`split_by_block`; for each block the
+    weighted response and the equally weighted wave elevation are analysed over the span where
+    the block's weight is positive (after ``skip_s`` of start-up transient), giving the RAO of
+    :func:`response_operator`, the bin areas of :func:`bin_areas` on bins of ``bin_width``, and
+    the ratios of :data:`COMPARISONS` for the controllers present.
+
+    Parameters
+    ----------
+    runs : Mapping
+        Controller name -> engine result dataset (``Wave1Elev`` and the ``dofs`` on ``time``).
+    test : xarray.Dataset
+        The test train dataset (``block_weight`` on (sea_state, time)).
+    dofs : sequence of str
+        Channels to analyse.
+    segment_s : float
+        Welch segment length. [s]
+    threshold : float
+        Input filter level (5 %). [-]
+    bin_width : float
+        Frequency-bin width. [Hz]
+    skip_s : float
+        Start-up time left out of the analysis. [s]
+
+    Returns
+    -------
+    xarray.Dataset
+        ``rao`` (controller, dof, sea_state, frequency), ``wave_psd`` (sea_state, frequency),
+        ``bin_area`` (controller, dof, sea_state, bin), ``bin_ratio`` (comparison, dof,
+        sea_state, bin), coordinates ``bin`` (centre frequency [Hz]) and ``bin_period`` [s].
+    """
+    controllers = list(runs)
+    first = runs[controllers[0]]
+    dt = float(first["time"].values[1] - first["time"].values[0])
+    weight = test["block_weight"].interp(time=first["time"].values, method="linear")
+    weight = weight / weight.sum("sea_state")
+    spans = block_spans(weight)
+    t = first["time"].values
+    names = [str(s) for s in weight["sea_state"].values]
+    rao, psd = {}, {}
+    freq = None
+    for ss in names:
+        lo, hi = spans[ss]
+        sel = (t >= max(lo, skip_s)) & (t <= hi)
+        w = weight.sel(sea_state=ss).values[sel]
+        eta = w * first["Wave1Elev"].values[sel]
+        for c in controllers:
+            for dof in dofs:
+                x = w * runs[c][dof].values[sel]
+                freq, rao[c, dof, ss], psd[ss] = response_operator(
+                    x, eta, dt, segment_s=segment_s, threshold=threshold
+                )
+    edges = np.arange(0.0, freq[-1] + bin_width, bin_width)
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    r = np.array([[[rao[c, d, s] for s in names] for d in dofs] for c in controllers])
+    areas = bin_areas(freq, r, edges)
+    present = [
+        (n, a, b) for n, a, b in COMPARISONS if a in controllers and b in controllers
+    ]
+    ratios = np.array(
+        [
+            bin_ratio(areas[controllers.index(a)], areas[controllers.index(b)])
+            for _, a, b in present
+        ]
+    ).reshape(len(present), len(dofs), len(names), centres.size)
+    with np.errstate(divide="ignore"):
+        period = np.where(centres > 0, 1.0 / centres, np.inf)
+    data = {
+        "wave_psd": (
+            ("sea_state", "frequency"),
+            np.array([psd[s] for s in names]),
+            {"units": "m2 s", "long_name": "PSD of the block's weighted elevation"},
+        ),
+        "bin_ratio": (
+            ("comparison", "dof", "sea_state", "bin"),
+            ratios,
+            {"units": "1", "long_name": "ratio of bin areas dA1/dA2"},
+        ),
+    }
+    for i, d in enumerate(dofs):
+        u = _square(first[d].attrs.get("units", "1"))
+        data[f"rao_{d}"] = (
+            ("controller", "sea_state", "frequency"),
+            r[:, i],
+            {
+                "units": f"{u} m-2",
+                "long_name": f"RAO of {d}: response PSD over wave PSD, "
+                f"erased where the wave PSD <= {threshold:g} of its peak",
+            },
+        )
+        data[f"bin_area_{d}"] = (
+            ("controller", "sea_state", "bin"),
+            areas[:, i],
+            {
+                "units": f"{u} m-2 Hz",
+                "long_name": f"area under the RAO of {d} per frequency bin, dA",
+            },
+        )
+    return xr.Dataset(
+        data,
+        coords={
+            "controller": controllers,
+            "dof": list(dofs),
+            "sea_state": names,
+            "frequency": freq,
+            "bin": (
+                "bin",
+                centres,
+                {"units": "Hz", "long_name": "frequency-bin centre"},
+            ),
+            "bin_period": (
+                "bin",
+                period,
+                {"units": "s", "long_name": "period of the bin centre"},
+            ),
+            "comparison": [n for n, _, _ in present],
+        },
+        attrs={
+            "bin_width_hz": bin_width,
+            "threshold": threshold,
+            "segment_s": segment_s,
+        },
+    )
+
+
+def _square(units):
+    """CF unit string of the square of a quantity ('kN m' -> 'kN2 m2', '1' -> '1')."""
+    import re
+
+    if units in ("1", ""):
+        return "1"
+    out = []
+    for token in units.split():
+        base, exp = re.fullmatch(r"([A-Za-z]+)(-?\d*)", token).groups()
+        out.append(f"{base}{2 * int(exp or 1)}")
+    return " ".join(out)
+
+
+def weighted_table(responses, *, comparison="fssc/cssc"):
+    """Energy-weighted averages of a bin ratio per sea state and DOF, with averages (Table 7).
+
+    Parameters
+    ----------
+    responses : xarray.Dataset
+        From :func:`response_dataset`.
+    comparison : str
+        Which ratio to average (the study's Table 7 is FSSC/CSSC).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows = DOFs plus ``Average``; columns = sea states plus ``Average`` (plain means of the
+        weighted values, as the study's row and column averages).
+    """
+    import pandas as pd
+
+    ratio = (
+        responses["bin_ratio"]
+        .sel(comparison=comparison)
+        .transpose("dof", "sea_state", "bin")
+    )
+    values = energy_weighted_mean(ratio.values, responses["bin_period"].values, axis=-1)
+    df = pd.DataFrame(
+        values, index=list(ratio["dof"].values), columns=list(ratio["sea_state"].values)
+    )
+    df["Average"] = df.mean(axis=1)
+    df.loc["Average"] = df.mean(axis=0)
+    return df.rename_axis("DOF").reset_index()
+
+
+def steepness_dataset(test, *, window=50):
+    """Zero-crossed waves of a test with steepness, moving averages and the H-T fit (fig. 17).
+
+    Parameters
+    ----------
+    test : xarray.Dataset
+        Test train (``Wave1Elev`` on ``time``).
+    window : int
+        Moving-average length in waves. [-]
+
+    Returns
+    -------
+    xarray.Dataset
+        On dim ``wave``: ``height`` [m], ``period`` [s], ``steepness`` [-] and its moving
+        average; ``height_fit`` coefficients of H(T) (highest power first) on ``power``.
+    """
+    from fowtwin.waves import zero_upcrossing_waves
+
+    w = zero_upcrossing_waves(test["Wave1Elev"], test["time"])
+    eps = wave_steepness(w["height"].values, w["period"].values)
+    order = np.argsort(w["period"].values)
+    h_sorted = w["height"].values[order]
+    coef = height_period_fit(w["height"].values, w["period"].values)
+    return xr.Dataset(
+        {
+            "start": w["start"],
+            "height": w["height"],
+            "period": w["period"],
+            "steepness": (
+                "wave",
+                eps,
+                {"units": "1", "long_name": "deep-water wave steepness H/L"},
+            ),
+            "steepness_mean": (
+                "wave",
+                moving_average(eps, window),
+                {
+                    "units": "1",
+                    "long_name": f"{window}-wave moving average of steepness",
+                },
+            ),
+            "height_by_period_mean": (
+                "wave",
+                moving_average(h_sorted, window)[np.argsort(order)],
+                {
+                    "units": "m",
+                    "long_name": f"{window}-wave moving average of height, waves ordered by period",
+                },
+            ),
+            "height_fit": (
+                "power",
+                coef,
+                {
+                    "units": "1",
+                    "long_name": "coefficients of the 2nd-order fit H(T), highest power first (m s-k)",
+                },
+            ),
+        },
+        coords={
+            "power": (
+                "power",
+                np.arange(coef.size)[::-1],
+                {"units": "1", "long_name": "power of T"},
+            )
+        },
+    )

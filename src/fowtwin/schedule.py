@@ -1,0 +1,226 @@
+"""TMD K and C schedules of the controllers (paper: eqs 8-10, fig. 9, Table 5).
+
+Every controller holds K and C piecewise constant between updates:
+
+* ``fixed``: one K and C for the whole test, the design tuning of one sea-state block (K from
+  the block's T_e by eq. 8 and the block's lookup C).
+* ``pssc`` / ``cssc`` / ``fssc``: at each detector update, the target TMD frequency is the
+  detected wave frequency f_e = 1/T_e; C is read off the damping lookup table at T_e
+  (interpolated between sea-state blocks) and K follows eq. 8.
+
+The per-TMD calibration f0 = a·k^b (eq. 10, Table 5) maps the target frequency to the
+stiffness command of each TMD: k_i = (f0 / a_i)^(1/b_i). With the ideal calibration
+a = 1/(2π√m), b = 1/2 this is exactly eq. 8.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fowtwin.engines import TMDS, make_schedule
+from fowtwin.lookup import interpolate_damping
+
+__all__ = [
+    "CONTROLLERS",
+    "controller_schedule",
+    "ideal_calibration",
+    "schedule_on_grid",
+    "stiffness_command",
+]
+
+#: Controller names: the fixed design tuning and the three detectors.
+CONTROLLERS = ("fixed", "pssc", "cssc", "fssc")
+
+
+def ideal_calibration(mass):
+    """Calibration of an ideal spring-mass TMD, f0 = (1/2π) √(k/m): a = 1/(2π√m), b = 1/2.
+
+    Parameters
+    ----------
+    mass : float
+        TMD mass. [kg]
+
+    Returns
+    -------
+    dict
+        ``a`` [Hz (N m-1)^-b] and ``b`` [-], one value per TMD.
+    """
+    a = 1.0 / (2 * np.pi * np.sqrt(mass))
+    return {"a": [a] * len(TMDS), "b": [0.5] * len(TMDS)}
+
+
+def stiffness_command(frequency, a, b):
+    """Stiffness command of each TMD for a target natural frequency (eq. 10 inverted).
+
+    Parameters
+    ----------
+    frequency : array-like, shape (n,)
+        Target TMD natural frequency f0. [Hz]
+    a, b : array-like, shape (3,)
+        Calibration of each TMD (f0 = a k^b). [Hz (N m-1)^-b], [-]
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        Stiffness k_i = (f0 / a_i)^(1/b_i). [N m-1]
+    """
+    f = np.asarray(frequency, dtype=float)[:, None]
+    return (f / np.asarray(a, float)[None, :]) ** (1.0 / np.asarray(b, float)[None, :])
+
+
+def controller_schedule(
+    controller, lookup, *, calibration, detection=None, fixed_sea_state=None
+):
+    """K(t), C(t) of the three TMDs for one controller.
+
+    Parameters
+    ----------
+    controller : str
+        One of :data:`CONTROLLERS`.
+    lookup : xarray.Dataset
+        Damping lookup (``Te``, ``damping`` on ``sea_state``; :func:`fowtwin.lookup.lookup_table`).
+    calibration : Mapping
+        ``a`` and ``b`` per TMD (eq. 10).
+    detection : xarray.Dataset, optional
+        Detector output (``Te_detected`` on ``time`` = update instants); required for the
+        detector controllers.
+    fixed_sea_state : str, optional
+        Block whose tuning the ``fixed`` controller keeps; required for ``fixed``. The
+        detector controllers also start from it until their detector has a first estimate
+        (before the first update, or while its window holds too few waves); without it they
+        start from their first estimate.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``stiffness`` and ``damping`` on (``time``, ``tmd``) from :func:`fowtwin.engines.make_schedule`,
+        plus ``Te`` [s] and ``target_frequency`` [Hz] on ``time``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown controller, a missing input, or a non-finite detected period.
+    """
+    if controller not in CONTROLLERS:
+        raise ValueError(f"unknown controller {controller!r}; known: {CONTROLLERS}")
+    if controller == "fixed":
+        if fixed_sea_state is None:
+            raise ValueError("the fixed controller needs fixed_sea_state (e.g. 'SS2')")
+        if fixed_sea_state not in lookup["sea_state"].values:
+            raise ValueError(
+                f"fixed_sea_state {fixed_sea_state!r} is not in the lookup table "
+                f"{list(lookup['sea_state'].values)}"
+            )
+        t = np.array([0.0])
+        te = np.array([float(lookup["Te"].sel(sea_state=fixed_sea_state))])
+    else:
+        if detection is None:
+            raise ValueError(f"controller {controller!r} needs the detector output")
+        t = detection["time"].values.astype(float)
+        te = detection["Te_detected"].values.astype(float)
+        valid = np.isfinite(te)
+        if not valid.any():
+            raise ValueError(
+                f"the detector of {controller!r} produced no estimate at all"
+            )
+        first = int(np.argmax(valid))
+        if not valid[first:].all() or np.any(te[valid] <= 0):
+            raise ValueError(
+                f"detected periods of {controller!r} must be positive and finite after the "
+                "first estimate"
+            )
+        # until the detector has its first estimate the TMDs keep the design tuning
+        start_te = (
+            float(lookup["Te"].sel(sea_state=fixed_sea_state))
+            if fixed_sea_state
+            else te[first]
+        )
+        te[:first] = start_te
+        if t[0] > 0:
+            t = np.concatenate([[0.0], t])
+            te = np.concatenate([[start_te], te])
+    f0 = 1.0 / te
+    k = stiffness_command(f0, calibration["a"], calibration["b"])
+    c = np.repeat(interpolate_damping(te, lookup)[:, None], len(TMDS), axis=1)
+    sched = make_schedule(t, k, c)
+    sched["Te"] = (
+        "time",
+        te,
+        {"units": "s", "long_name": "wave period the TMDs are tuned to"},
+    )
+    sched["target_frequency"] = (
+        "time",
+        f0,
+        {"units": "Hz", "long_name": "target TMD natural frequency f0 = 1/Te"},
+    )
+    sched.attrs["controller"] = controller
+    return sched
+
+
+def schedule_on_grid(schedule, time):
+    """Values of a piecewise-constant schedule on a time grid (for plots and checks).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``stiffness``, ``damping`` on (``time``, ``tmd``) at the requested times.
+    """
+    idx = (
+        np.searchsorted(schedule["time"].values, np.asarray(time, float), side="right")
+        - 1
+    )
+    out = schedule[["stiffness", "damping"]].isel(time=np.clip(idx, 0, None))
+    return out.assign_coords(time=np.asarray(time, float))
+
+
+def read_calibration(path):
+    """Per-TMD calibration (a, b of eq. 10) from the characterization stage's Table 5 CSV.
+
+    Parameters
+    ----------
+    path : str or path-like
+        ``results/tables/table5_tmd_calibration.csv`` with columns ``tmd``, ``a``, ``b``.
+
+    Returns
+    -------
+    dict
+        ``a`` and ``b`` lists ordered by TMD 1..3.
+
+    Raises
+    ------
+    ValueError
+        If the file lacks a column or a TMD.
+    """
+    import pandas as pd
+
+    df = pd.read_csv(path)
+    missing = {"tmd", "a", "b"} - set(df.columns)
+    if missing:
+        raise ValueError(f"{path}: calibration table lacks column(s) {sorted(missing)}")
+    df = df.set_index("tmd")
+    absent = [n for n in TMDS if n not in df.index]
+    if absent:
+        raise ValueError(f"{path}: calibration table has no row for TMD(s) {absent}")
+    return {
+        "a": [float(df.loc[n, "a"]) for n in TMDS],
+        "b": [float(df.loc[n, "b"]) for n in TMDS],
+    }
+
+
+def run_case(test, schedule, *, fidelity, dt, name):
+    """The engine case of one controller on one test: the test's elevation and the schedule.
+
+    Returns
+    -------
+    fowtwin.engines.Case
+    """
+    from fowtwin.engines import Case
+
+    elevation = test["Wave1Elev"].copy()
+    return Case(
+        elevation=elevation,
+        schedule=schedule[["stiffness", "damping"]],
+        fidelity=fidelity,
+        dt=dt,
+        name=name,
+    )

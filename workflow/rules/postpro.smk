@@ -1,0 +1,89 @@
+# Post-processing stage (paper: "Irregular Wave Sea-State Varying Tests", "CSSC/FSSC v. fix",
+# "CSSC v. FSSC", figs 14-18, eqs 11-14, Table 7).
+
+
+rule postpro_responses:
+    input:
+        runs=expand("results/runs/{controller}_{{test}}.nc", controller=CONTROLLERS),
+        test="results/waves/test_{test}.nc",
+    output:
+        responses="results/postpro/responses_{test}.nc",
+    log:
+        "logs/postpro/postpro_responses/{test}.log",
+    params:
+        controllers=CONTROLLERS,
+        dofs=config["postpro"]["dofs"],
+        options={
+            "dofs": config["postpro"]["dofs"],
+            "segment_s": config["postpro"]["segment_s"],
+            "threshold": config["postpro"]["threshold"],
+            "bin_width": config["postpro"]["bin_width_hz"],
+            "skip_s": config["postpro"]["skip_s"],
+        },
+        provenance=prov("postpro", "schedule", "runs"),
+    script:
+        "../../scripts/postpro_responses.py"
+
+
+rule postpro_steepness:
+    input:
+        test="results/waves/test_{test}.nc",
+    output:
+        steepness="results/postpro/steepness_{test}.nc",
+    log:
+        "logs/postpro/postpro_steepness/{test}.log",
+    params:
+        window=config["postpro"]["steepness_window"],
+        provenance=prov("postpro", "tests"),
+    script:
+        "../../scripts/postpro_steepness.py"
+
+
+rule table7_weighted:
+    input:
+        responses="results/postpro/responses_{test}.nc",
+    output:
+        csv="results/tables/table7_weighted_{test}.csv",
+        md="results/tables/table7_weighted_{test}.md",
+    log:
+        "logs/postpro/table7_weighted/{test}.log",
+    script:
+        "../../scripts/postpro_table7.py"
+
+
+rule table7_study:
+    input:
+        responses=f"results/postpro/responses_{FIG_TEST}.nc",
+    output:
+        csv="results/tables/table7_weighted.csv",
+        md="results/tables/table7_weighted.md",
+    log:
+        "logs/postpro/table7_study.log",
+    script:
+        "../../scripts/postpro_table7.py"
+
+
+rule postpro_figures:
+    input:
+        responses=f"results/postpro/responses_{FIG_TEST}.nc",
+        steepness=f"results/postpro/steepness_{FIG_TEST}.nc",
+        test=f"results/waves/test_{FIG_TEST}.nc",
+        fixed=f"results/runs/fixed_{FIG_TEST}.nc",
+    output:
+        fig14="results/figures/fig14_split_response.png",
+        fig15="results/figures/fig15_rao.png",
+        fig16="results/figures/fig16_ratio_vs_fixed.png",
+        fig17="results/figures/fig17_steepness.png",
+        fig18="results/figures/fig18_fssc_vs_cssc.png",
+    log:
+        "logs/postpro/postpro_figures.log",
+    script:
+        "../../scripts/postpro_figures.py"
+
+
+rule postpro:
+    input:
+        expand("results/postpro/responses_{test}.nc", test=config["tests"]),
+        expand("results/tables/table7_weighted_{test}.csv", test=config["tests"]),
+        rules.table7_study.output,
+        rules.postpro_figures.output,
