@@ -65,6 +65,26 @@ tmd:
   mass: 686000.0             # m of each of the three TMDs [kg] (eq. 8)
   stc_files: null            # StC files with TMD positions; null = deck's StC-Force-Col1..3.dat
 
+# --- Characterization tests ("Characterization tests", "TMD set-point characterization") ----
+characterization:
+  offset: {max_m: 20.0, n: 41}   # quasi-static surge offsets -max_m..+max_m [m], n points
+  free_decay:                # TMDs locked, AddBQuad drag kept quadratic (fig 13)
+    heave_m: 2.0             # initial heave offset [m]
+    pitch_deg: 3.0           # initial pitch offset [deg]
+    duration_s: 600          # length of each decay [s]
+    dt: 0.02                 # RK4 step [s]
+  tmd_sid:                   # pink-noise force on each TMD, FFT fit, f0 = a k^b (eq. 10)
+    periods_s: [6, 8, 10, 12, 15, 20, 25, 30]   # set-point periods, K = (2 pi/T)^2 m [s]
+    zeta: 0.05               # set-point damping ratio, C = 2 zeta sqrt(K m) [-]
+    duration_s: 1800         # one period of the periodic pink noise [s]
+    repeats: 3               # periods applied from rest; the last is analysed
+    dt: 0.05                 # time step [s]
+    force_rms_N: 50000.0     # std of the noise force [N]
+    band_hz: [0.01, 1.0]     # noise band [Hz]
+    hull: free               # free: TMD in the floating hull; fixed: on a fixed base
+    fit_mass: true           # fit the effective moving mass as well
+    seed: 0                  # noise seed
+
 # --- Sea-state detection ("SS detection scheme and optimization", eqs 3-7, Tables 2-3) -----
 detection:
   update_interval_s: 30      # detector update step = evaluation instants of eq. 7 [s]
@@ -92,3 +112,51 @@ detection:
     mutation_probability: 0.3
     mutation_eta: 20.0       # polynomial-mutation crowding degree [-]
     gene_mutation_probability: null   # per-gene mutation probability; null = 1/n_genes
+
+# --- Damping lookup table ("Damping Coefficient Lookup Table Interpolation", Table 4) --------
+lookup:
+  seed: 1                    # wave seed of the 1 h block trains used (one of waves.seeds)
+  n_waves: 40                # x_w: waves analysed around H_max (same count for every block)
+  ramp_s: 200                # T_ramp: ramp-in simulated before them [s]
+  fidelity: simplified       # the study's simplified model
+  dt: 0.1                    # engine step of the lookup runs [s]
+  zeta_bounds: [0.0, 1.0]    # zeta in [0, 1]: underdamped TMDs (eq. 9)
+  weights: {PtfmPitch: 1.0}  # fitness: std of pitch after the ramp
+  generations: 15            # GA generations per sea state (one gene)
+  ga:
+    population: 20           # one gene: a small population suffices
+    gens_per_step: 15
+    seed: 3
+
+# --- K/C schedules (fig 9, Table 5) ----------------------------------------------------------
+schedule:
+  controllers: [fixed, cssc, fssc]  # simulated for every test
+  fixed_sea_state: SS2       # the fixed TMDs keep SS2's lookup tuning (design sea state)
+  calibration: characterization     # f0 = a k^b from the TMD system identification (Table 5)
+
+# --- Full simulations -----------------------------------------------------------------------
+runs:
+  fidelity: full
+  dt: 0.05                   # engine step [s]
+
+# --- Post-processing (figs 14-18, Table 7) --------------------------------------------------
+postpro:
+  dofs: [PtfmHeave, PtfmPitch, TwrBsMyt]
+  threshold: 0.05            # RAO input filter: 5 % of the wave PSD peak
+  bin_width_hz: 0.005        # frequency-bin width of dA [Hz]
+  segment_s: 600             # Welch segment of response spectra [s]
+  skip_s: 200                # start-up transient left out [s]
+  steepness_window: 50       # moving average over 50 waves (fig 17)
+
+# --- Parameter sweeps (DESIGN section 6; README "HPC, sweeps, report and archive") ---------
+sweeps:
+  tmd_ramp:                  # example: TMD mass x ramp length h of test 1 on the FSSC runs
+    active: false            # true: `snakemake sweeps` (and `all`) build it
+    combine: grid            # grid = every combination; zip = the i-th values together
+    parameters:              # name -> config key set at each point, its values, units
+      tmd_mass: {key: tmd.mass, values: [500000.0, 686000.0, 850000.0], units: kg}
+      ramp_s: {key: tests.gradual.ramp_s, values: [15, 30, 60], units: s}
+    aggregate:               # each point's file merged into results/sweeps/tmd_ramp.nc
+      file: runs/fssc_gradual.nc
+      variables: [PtfmPitch, PtfmHeave]
+      statistic: std         # per-point summary in the figure: std | mean | max | min | rms

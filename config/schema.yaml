@@ -424,6 +424,122 @@ properties:
           StC input files giving the at-rest positions (StC_P_X/Y/Z) of TMDs 1..3; null = the
           deck's StC-Force-Col1..3.dat next to the base deck folder
 
+  characterization:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: characterization tests of the model (static position, offset test, free decay, TMD SID)
+    properties:
+      offset:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: quasi-static mooring offset test (fig 12)
+        properties:
+          max_m:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 100
+            default: 20.0
+            description: largest surge offset of the test, applied from -max_m to +max_m [m], (0, 100]
+          n:
+            type: integer
+            minimum: 3
+            maximum: 401
+            default: 41
+            description: number of equally spaced offsets [-], 3 to 401
+      free_decay:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: heave and pitch free decays with the TMDs locked (fig 13)
+        properties:
+          heave_m:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 10
+            default: 2.0
+            description: initial heave offset [m], (0, 10]
+          pitch_deg:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 15
+            default: 3.0
+            description: initial pitch offset [deg], (0, 15]
+          duration_s:
+            type: number
+            minimum: 60
+            maximum: 7200
+            default: 600
+            description: length of each decay [s], 60 to 7200 (at least two natural periods)
+          dt:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.2
+            default: 0.02
+            description: RK4 step of the nonlinear-drag decay [s], (0, 0.2]
+      tmd_sid:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: pink-noise system identification of the TMD set-points (Table 5, eq. 10)
+        properties:
+          periods_s:
+            type: array
+            minItems: 2
+            items: {type: number, exclusiveMinimum: 0, maximum: 100}
+            default: [6, 8, 10, 12, 15, 20, 25, 30]
+            description: target periods of the stiffness set-points, K = (2 pi / T)^2 m [s]; at least two
+          zeta:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.05
+            description: damping ratio of the set-points, C = 2 zeta sqrt(K m) [-], (0, 1]
+          duration_s:
+            type: number
+            minimum: 100
+            maximum: 36000
+            default: 1800
+            description: length of one period of the periodic pink-noise force [s], 100 to 36000
+          repeats:
+            type: integer
+            minimum: 1
+            maximum: 10
+            default: 3
+            description: periods applied from rest; the last one is analysed [-], 1 to 10
+          dt:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.5
+            default: 0.05
+            description: time step [s], (0, 0.5]; must resolve the stiffest set-point
+          force_rms_N:
+            type: number
+            exclusiveMinimum: 0
+            default: 50000.0
+            description: standard deviation of the pink-noise force on the TMD [N], > 0
+          band_hz:
+            type: array
+            minItems: 2
+            maxItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            default: [0.01, 1.0]
+            description: frequency band of the pink noise [Hz], increasing pair
+          hull:
+            enum: [free, fixed]
+            default: free
+            description: TMD on the floating hull (free) or on a fixed base (fixed, exact SDOF)
+          fit_mass:
+            type: boolean
+            default: true
+            description: fit the effective moving mass too (else the TMD mass is imposed)
+          seed:
+            type: integer
+            minimum: 0
+            default: 0
+            description: seed of the pink noise [-]
+
   detection:
     type: object
     additionalProperties: false
@@ -461,3 +577,202 @@ properties:
       ga:
         $ref: "#/$defs/ga_settings"
         default: {}
+
+  lookup:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: damping lookup table (paper "Damping Coefficient Lookup Table Interpolation", Table 4)
+    properties:
+      seed:
+        type: integer
+        minimum: 0
+        default: 1
+        description: wave seed of the 1 h block trains the lookup GA runs on (one of waves.seeds) [-]
+      n_waves:
+        type: integer
+        minimum: 3
+        default: 40
+        description: x_w, zero up-crossing waves in the region around H_max [-]
+      ramp_s:
+        type: number
+        minimum: 0
+        default: 200
+        description: T_ramp, simulated time before the analysed waves [s]
+      fidelity:
+        enum: [simplified, full]
+        default: simplified
+        description: engine fidelity of the lookup runs (the study uses its simplified model)
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.1
+        description: engine time step of the lookup runs [s]
+      zeta_bounds:
+        $ref: "#/$defs/bounds"
+        default: [0.0, 1.0]
+        description: bounds of the damping ratio zeta [-] (the study keeps it underdamped, 0..1)
+      weights:
+        type: object
+        minProperties: 1
+        default: {PtfmPitch: 1.0}
+        description: fitness = sum of weight x std of each channel after the ramp (PtfmPitch in the study)
+        propertyNames: {enum: [PtfmSurge, PtfmHeave, PtfmPitch, TwrBsMyt]}
+        additionalProperties: {type: number, exclusiveMinimum: 0}
+      generations:
+        type: integer
+        minimum: 1
+        default: 20
+        description: GA generations of each lookup problem [-]
+      ga:
+        $ref: "#/$defs/ga_settings"
+        default: {}
+
+  schedule:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: TMD K/C schedules of the controllers (fig 9, eq 10)
+    properties:
+      controllers:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [fixed, pssc, cssc, fssc]}
+        default: [fixed, cssc, fssc]
+        description: controllers simulated for every test
+      fixed_sea_state:
+        type: string
+        default: SS2
+        description: sea-state block whose lookup tuning the fixed controller keeps
+      calibration:
+        enum: [characterization, ideal]
+        default: characterization
+        description: >
+          per-TMD calibration f0 = a k^b (eq. 10) from the TMD system identification of the
+          characterization stage (Table 5), or the ideal spring-mass relation a = 1/(2 pi sqrt m), b = 1/2
+
+  runs:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: full simulations of every controller and test
+    properties:
+      fidelity:
+        enum: [full, simplified]
+        default: full
+        description: engine fidelity of the runs
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+        default: 0.05
+        description: engine time step (surrogate) and output step of the runs [s]
+
+  postpro:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: post-processing (figs 14-18, Table 7)
+    properties:
+      dofs:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [PtfmSurge, PtfmHeave, PtfmPitch, TwrBsMyt]}
+        default: [PtfmHeave, PtfmPitch, TwrBsMyt]
+        description: channels compared (Table 7 uses heave, pitch and TwrBsMyt)
+      threshold:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.05
+        description: RAO input filter, erase where the wave PSD <= threshold x its peak [-]
+      bin_width_hz:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.005
+        description: width of the frequency bins of dA [Hz]
+      segment_s:
+        type: number
+        minimum: 10
+        default: 600
+        description: Welch segment length of the response spectra [s]
+      skip_s:
+        type: number
+        minimum: 0
+        default: 200
+        description: start-up transient left out of the analysis [s]
+      steepness_window:
+        type: integer
+        minimum: 1
+        default: 50
+        description: moving-average length of the steepness and H-T plots (fig 17) [waves]
+
+  sweeps:
+    type: object
+    default: {}
+    description: >
+      named parameter sweeps (DESIGN section 6): each point runs the stages its aggregated file
+      needs under results/sweeps/{name}/{point}/, merged into results/sweeps/{name}.nc
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [parameters, aggregate]
+      properties:
+        active:
+          type: boolean
+          default: false
+          description: build this sweep with the 'sweeps' target (and 'all'); false = defined only
+        combine:
+          enum: [grid, zip]
+          default: grid
+          description: grid = every combination of the values; zip = the i-th values together
+        parameters:
+          type: object
+          minProperties: 1
+          description: parameter name (a coordinate of the aggregate) -> config key, values, units
+          propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+          additionalProperties:
+            type: object
+            additionalProperties: false
+            required: [key, values, units]
+            properties:
+              key:
+                type: string
+                pattern: "^[A-Za-z0-9_]+(\\.[A-Za-z0-9_]+)*$"
+                description: dotted config key set at each point, e.g. tests.gradual.ramp_s
+              values:
+                type: array
+                minItems: 1
+                uniqueItems: true
+                items:
+                  oneOf:
+                    - {type: number}
+                    - {type: boolean}
+                    - {type: string, pattern: "^[A-Za-z0-9.+-]+$"}
+                description: values of the key (numbers, booleans or simple strings)
+              units:
+                type: string
+                description: units of the values, e.g. s, kg, 1 (dimensionless)
+        aggregate:
+          type: object
+          additionalProperties: false
+          required: [file, variables]
+          properties:
+            file:
+              type: string
+              pattern: "^[A-Za-z0-9_.-]+(/[A-Za-z0-9_.-]+)*\\.nc$"
+              description: each point's dataset to merge, relative to results/, e.g. waves/test_gradual.nc
+            variables:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {type: string}
+              description: variables of that file merged over the swept parameters
+            statistic:
+              enum: [std, mean, max, min, rms]
+              default: std
+              description: summary of each point over its other dimensions (summary figure)

@@ -23,3 +23,23 @@ detection:                   # tiny GAs: 8 individuals, 3 generations, checkpoin
     cssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1]}}
     fssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
   ga: {population: 8, gens_per_step: 2}
+sweeps:                      # tiny active sweep (CI smoke and Slurm tests): 2 ramps x 2 seeds
+  ramp_seed:
+    active: true
+    parameters:
+      ramp_s: {key: tests.gradual.ramp_s, values: [10, 30], units: s}
+      seed: {key: tests.gradual.seed, values: [11, 21], units: "1"}
+    aggregate: {file: waves/test_gradual.nc, variables: [Wave1Elev, Hs_target]}
+lookup:
+  n_waves: 15
+  ramp_s: 60
+  generations: 2
+  ga: {population: 6, gens_per_step: 2, seed: 3}
+postpro:
+  segment_s: 100
+  skip_s: 50
+  steepness_window: 10
+characterization:
+  offset: {max_m: 10.0, n: 5}
+  free_decay: {heave_m: 2.0, pitch_deg: 3.0, duration_s: 200, dt: 0.05}
+  tmd_sid: {periods_s: [8, 20], duration_s: 600, repeats: 2, dt: 0.1}

@@ -60,6 +60,13 @@ MALFORMED = [
     ("sea_states.SS2.f_high", _DELETE, "f_high"),
     ("engine.name", "ansys", "engine.name"),
     ("tmd.mass", -5.0, "tmd.mass"),
+    ("lookup.seed", 99, "lookup.seed"),
+    ("lookup.zeta_bounds", [0.6, 0.2], "lookup.zeta_bounds"),
+    ("lookup.n_waves", 1, "lookup.n_waves"),
+    ("schedule.fixed_sea_state", "SS7", "schedule.fixed_sea_state"),
+    ("schedule.controllers", ["fixed", "mpc"], "schedule.controllers.1", "'mpc'"),
+    ("postpro.threshold", 1.5, "postpro.threshold"),
+    ("runs.fidelity", "medium", "runs.fidelity"),
 ]
 
 

@@ -53,15 +53,29 @@ def _allowed(error):
     if v == "additionalProperties":
         keys = sorted(s.get("properties", {}))
         return f"allowed keys: {', '.join(keys) if keys else 'none'}"
-    if v in ("minimum", "maximum", "exclusiveMinimum", "exclusiveMaximum", "enum", "type",
-             "minItems", "maxItems", "pattern", "required", "uniqueItems", "minProperties"):
+    if v in (
+        "minimum",
+        "maximum",
+        "exclusiveMinimum",
+        "exclusiveMaximum",
+        "enum",
+        "type",
+        "minItems",
+        "maxItems",
+        "pattern",
+        "required",
+        "uniqueItems",
+        "minProperties",
+    ):
         desc = s.get("description")
         return f"{v} {error.validator_value!r}" + (f" ({desc})" if desc else "")
     return s.get("description", "")
 
 
 def _unexpected_key(error):
-    if error.validator != "additionalProperties" or not isinstance(error.instance, dict):
+    if error.validator != "additionalProperties" or not isinstance(
+        error.instance, dict
+    ):
         return None
     allowed = set(error.schema.get("properties", {}))
     extra = sorted(set(error.instance) - allowed)
@@ -70,7 +84,10 @@ def _unexpected_key(error):
 
 def _schema_errors(config, schema):
     messages = []
-    for err in sorted(_Validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
+    for err in sorted(
+        _Validator(schema).iter_errors(config),
+        key=lambda e: list(map(str, e.absolute_path)),
+    ):
         path = list(err.absolute_path)
         extra = _unexpected_key(err)
         if extra is not None:
@@ -185,7 +202,10 @@ def _check_ga(config):
                 "individuals"
             )
             continue
-        for sub, limit, rel in (("elite", pop, "below"), ("tournament_size", pop, "at most")):
+        for sub, limit, rel in (
+            ("elite", pop, "below"),
+            ("tournament_size", pop, "at most"),
+        ):
             v = ga.get(sub)
             if v is None or pop is None:
                 continue
@@ -194,7 +214,9 @@ def _check_ga(config):
                     f"config key '{key}.{sub}': bad value {v!r}: must be {rel} "
                     f"{key}.population = {pop}"
                 )
-        if ga.get("hall_of_fame") is not None and ga["hall_of_fame"] < ga.get("elite", 0):
+        if ga.get("hall_of_fame") is not None and ga["hall_of_fame"] < ga.get(
+            "elite", 0
+        ):
             yield (
                 f"config key '{key}.hall_of_fame': bad value {ga['hall_of_fame']!r}: must be "
                 f">= {key}.elite = {ga['elite']}"
@@ -227,13 +249,79 @@ def _check_openfast(config):
 
 #: Cross-field checks run after the schema, in order; each yields error messages. A stage
 #: that adds config keys with relations between them appends its check here.
+def _check_lookup_schedule(config):
+    lookup = config.get("lookup", {})
+    seeds = config.get("waves", {}).get("seeds", [])
+    if "seed" in lookup and lookup["seed"] not in seeds:
+        yield (
+            f"config key 'lookup.seed': bad value {lookup['seed']!r}: must be one of "
+            f"waves.seeds {seeds} (the lookup runs on those block trains)"
+        )
+    lo, hi = lookup.get("zeta_bounds", [0.0, 1.0])
+    if not 0 <= lo < hi <= 1:
+        yield (
+            f"config key 'lookup.zeta_bounds': bad value {[lo, hi]!r}: need 0 <= low < high <= 1"
+        )
+    sched = config.get("schedule", {})
+    fixed = sched.get("fixed_sea_state")
+    if fixed is not None and fixed not in config.get("sea_states", {}):
+        yield (
+            f"config key 'schedule.fixed_sea_state': bad value {fixed!r}: not a defined sea "
+            f"state; defined: {sorted(config.get('sea_states', {}))}"
+        )
+    schemes = set(config.get("detection", {}).get("schemes", {}))
+    for c in sched.get("controllers", []):
+        need = "cssc" if c == "pssc" else c
+        if c != "fixed" and need not in schemes:
+            yield (
+                f"config key 'schedule.controllers': bad value {c!r}: needs detection.schemes."
+                f"{need} (defined schemes: {sorted(schemes)})"
+            )
+
+
 CHECKS: list[Callable[[Mapping], object]] = [
     _check_sea_states,
     _check_waves,
     _check_tests,
     _check_ga,
     _check_openfast,
+    _check_lookup_schedule,
 ]
+
+
+def _check_sweeps(config):
+    """sweeps: keys exist and every point's config is valid (fowtwin.sweeps)."""
+    from fowtwin.sweeps import config_problems
+
+    yield from config_problems(config)
+
+
+CHECKS.append(_check_sweeps)
+
+
+def _check_characterization(config):
+    sid = config.get("characterization", {}).get("tmd_sid", {})
+    band = sid.get("band_hz")
+    if band is not None and not band[0] < band[1]:
+        yield (
+            f"config key 'characterization.tmd_sid.band_hz': bad value {band!r}: must be an "
+            "increasing pair [low, high] in Hz"
+        )
+    periods, dt = sid.get("periods_s"), sid.get("dt")
+    if periods and dt is not None and not dt < min(periods) / 2:
+        yield (
+            f"config key 'characterization.tmd_sid.dt': bad value {dt!r}: must be below half "
+            f"the shortest set-point period ({min(periods)} s) so it does not alias"
+        )
+    duration = sid.get("duration_s")
+    if duration is not None and dt is not None and not _divides(duration, dt):
+        yield (
+            f"config key 'characterization.tmd_sid.duration_s': bad value {duration!r}: must "
+            f"be a whole multiple of characterization.tmd_sid.dt = {dt} s"
+        )
+
+
+CHECKS.append(_check_characterization)
 
 
 def validate_config(config, schema_path=None):
@@ -266,7 +354,8 @@ def validate_config(config, schema_path=None):
             messages.extend(check(config))
     if messages:
         raise ConfigError(
-            f"invalid configuration ({len(messages)} problem(s)):\n  - " + "\n  - ".join(messages)
+            f"invalid configuration ({len(messages)} problem(s)):\n  - "
+            + "\n  - ".join(messages)
         )
     return config
 

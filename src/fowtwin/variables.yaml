@@ -134,3 +134,9 @@ calibration_a: {units: Hz, long_name: "calibration factor a of f0 = a k^b (eq. 1
 calibration_b: {units: "1", long_name: calibration exponent b of f0 = a k^b (eq. 10)}
 ga_individual_genes: {units: "1", long_name: "genes of one child evaluated by its own job (scatter/gather GA)"}
 ga_individual_fitness: {units: "1", long_name: "objective of one child evaluated by its own job (scatter/gather GA)"}
+
+# --- lookup, schedules, post-processing (fowtwin.lookup, .schedule, .postpro) --------------
+wave: {units: "1", long_name: "index of a zero up-crossing wave"}
+comparison: {units: "1", long_name: "controller comparison dA1/dA2, e.g. fssc/cssc"}
+Te: {units: s, long_name: "wave period the TMDs are tuned to (zero up-crossing T1/3)"}
+zeta: {units: "1", long_name: "TMD damping ratio (eq. 9)"}
