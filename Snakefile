@@ -18,6 +18,7 @@ validate_config(config, schema_path=Path(workflow.basedir) / "config" / "schema.
 include: "workflow/rules/common.smk"
 include: "workflow/rules/waves.smk"
 include: "workflow/rules/engine.smk"
+include: "workflow/rules/characterization.smk"
 include: "workflow/rules/detection.smk"
 include: "workflow/rules/runs.smk"
 
@@ -27,5 +28,6 @@ rule all:
     input:
         rules.waves.input,
         rules.engine.input,
+        rules.characterization.input,
         rules.detection.input,
         rules.runs.input,

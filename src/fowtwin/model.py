@@ -529,7 +529,7 @@ def static_equilibrium(
         q[free] += step
         if np.all(np.abs(step) < [1e-9, 1e-9, 1e-11][: len(free)]):
             break
-    if np.max(np.abs(residual(q)) / np.array([1e4, 1e5, 1e6])) > 1.0:
+    if np.max((np.abs(residual(q)) / np.array([1e4, 1e5, 1e6]))[free]) > 1.0:
         raise DeckError(f"static equilibrium did not converge (pose {q})")
     return q
 

@@ -1,0 +1,15 @@
+"""Snakemake script: quasi-static mooring offset test -> offset.nc (fig 12 data)."""
+
+import numpy as np
+
+from fowtwin.characterization import mooring_offset_test
+from fowtwin.io import read_dataset, write_dataset
+from fowtwin.logs import script_logger
+
+script_logger(snakemake.log[0])
+p = snakemake.params
+offsets = np.linspace(-p.offset["max_m"], p.offset["max_m"], p.offset["n"])
+ds = mooring_offset_test(
+    read_dataset(snakemake.input.model), offsets, deck_dir=p.deck_dir
+)
+write_dataset(ds, snakemake.output.offset, provenance=p.provenance)

@@ -1,0 +1,83 @@
+# Characterization stage (paper: "Characterization tests", "TMD set-point characterization"):
+# static position (Table 6), mooring offset test (fig 12), free decays (fig 13) and the TMD
+# system identification with its calibration f0 = a k^b (eq. 10, Table 5), on the surrogate.
+
+
+rule characterization_static:
+    input:
+        model="results/model/surrogate.nc",
+    output:
+        csv="results/tables/table6_static.csv",
+        md="results/tables/table6_static.md",
+    log:
+        "logs/characterization/characterization_static.log",
+    script:
+        "../../scripts/characterization_static.py"
+
+
+rule characterization_offset:
+    input:
+        model="results/model/surrogate.nc",
+    output:
+        offset="results/characterization/offset.nc",
+    log:
+        "logs/characterization/characterization_offset.log",
+    params:
+        offset=config["characterization"]["offset"],
+        deck_dir=config["engine"]["deck_dir"],
+        provenance=prov("characterization", "engine", "tmd"),
+    script:
+        "../../scripts/characterization_offset.py"
+
+
+rule characterization_free_decay:
+    input:
+        model="results/model/surrogate.nc",
+    output:
+        decay="results/characterization/free_decay.nc",
+    log:
+        "logs/characterization/characterization_free_decay.log",
+    params:
+        free_decay=config["characterization"]["free_decay"],
+        provenance=prov("characterization", "engine", "tmd"),
+    script:
+        "../../scripts/characterization_free_decay.py"
+
+
+rule characterization_tmd_sid:
+    input:
+        model="results/model/surrogate.nc",
+    output:
+        sid="results/characterization/tmd_sid.nc",
+        csv="results/tables/table5_tmd_calibration.csv",
+        md="results/tables/table5_tmd_calibration.md",
+    log:
+        "logs/characterization/characterization_tmd_sid.log",
+    params:
+        sid=config["characterization"]["tmd_sid"],
+        provenance=prov("characterization", "engine", "tmd"),
+    script:
+        "../../scripts/characterization_tmd_sid.py"
+
+
+rule characterization_figures:
+    input:
+        offset="results/characterization/offset.nc",
+        decay="results/characterization/free_decay.nc",
+    output:
+        fig12="results/figures/fig12_mooring_offset.png",
+        fig13="results/figures/fig13_free_decay.png",
+    log:
+        "logs/characterization/characterization_figures.log",
+    script:
+        "../../scripts/characterization_figures.py"
+
+
+rule characterization:
+    input:
+        "results/model/surrogate.nc",
+        rules.characterization_static.output,
+        rules.characterization_offset.output,
+        rules.characterization_free_decay.output,
+        rules.characterization_tmd_sid.output,
+        rules.characterization_figures.output,
