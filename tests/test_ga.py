@@ -253,6 +253,26 @@ def test_chain_generations_and_previous():
     assert ga.final_checkpoint(problems, "p") == "results/ga/p/gen003.nc"
     with pytest.raises(KeyError, match="defined problems: \\['p'\\]"):
         ga.step_inputs(problems, "q", 0)
+    scatter = {
+        "s": {
+            "problem": {"generations": 2, "population": 2},
+            "mode": "scatter",
+            "inputs": {"train": "t.nc"},
+        }
+    }
+    assert ga.step_inputs(scatter, "s", 1) == {
+        "ask": "results/ga/s/gen001_ask.nc",
+        "individuals": [
+            "results/ga/s/gen001/ind000.nc",
+            "results/ga/s/gen001/ind001.nc",
+        ],
+    }
+    assert ga.ask_inputs(scatter, "s", 0) == {}
+    assert ga.ask_inputs(scatter, "s", 2) == {"checkpoint": "results/ga/s/gen001.nc"}
+    assert ga.individual_inputs(scatter, "s", 1) == {
+        "train": "t.nc",
+        "ask": "results/ga/s/gen001_ask.nc",
+    }
 
 
 def test_resolve_evaluator():

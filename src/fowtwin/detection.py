@@ -55,6 +55,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
+from fowtwin.ga import problem_settings
 from fowtwin.io import read_dataset, write_dataset, write_table
 from fowtwin.waves import zero_upcrossing_waves
 
@@ -62,6 +63,7 @@ logger = logging.getLogger(__name__)
 
 __all__ = [
     "FORECASTS",
+    "PARAMETER_UNITS",
     "SCHEMES",
     "DetectionObjective",
     "WindowedWaves",
@@ -572,8 +574,6 @@ def ga_problem(
         (``"fowtwin.detection:ga_evaluator"``), ``inputs`` ({"train": path}) and
         ``options`` (keyword arguments of :func:`ga_evaluator`).
     """
-    from fowtwin.ga import problem_settings
-
     _check_scheme(scheme)
     bounds = {
         k: {"low": float(lo), "high": float(hi), "units": PARAMETER_UNITS[k]}
