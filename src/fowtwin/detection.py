@@ -255,6 +255,8 @@ class WindowedWaves:
         self.period = np.where(self.inside, take(p_all), 0.0)
         self.future = self.inside & (take(src) == 1)
         self.past = self.inside & ~self.future
+        # padding: a finite age older than any past window (never weighted, no inf maths)
+        self.age = np.where(self.inside, self.end - t, -2.0 * self.past_max - 1.0)
 
     def weights(self, scheme, P1, P2=0.5, P3=0.0, P4=1.0):
         """Weight of every candidate wave at every instant, shape (K, M). [-]"""
@@ -263,20 +265,22 @@ class WindowedWaves:
             raise ValueError(
                 f"P1 = {P1} s exceeds the prepared past window {self.past_max} s"
             )
-        t = self.instants[:, None]
-        tau = self.end - (t - P1)
-        past = self.past & (tau > 0)
+        # age = end − t (≤ 0 in the past, > 0 in the future); padding never qualifies
+        past = self.past & (self.age > -P1)
         if scheme == "pssc":
-            w = np.where(past, 1.0, 0.0)
+            w = past.astype(float)
         else:
-            w = np.where(past, polynomial_weight(np.where(past, tau, 0.0), P1, P2), 0.0)
+            b = 2.0 * P2 / P1  # eqs 5-6, as polynomial_weight, factored for speed
+            a = (1.0 - b * P1) / P1**2
+            tau = self.age + P1
+            w = tau * (a * tau + b)
+            w[~past] = 0.0
         if scheme == "fssc" and P3 > 0:
             if P3 > self.future_max + 1e-9:
                 raise ValueError(
                     f"P3 = {P3} s exceeds the prepared future window {self.future_max} s"
                 )
-            fut = self.future & (self.end <= t + P3)
-            w = w + np.where(fut, float(P4), 0.0)
+            w[self.future & (self.age <= P3)] += float(P4)
         return w
 
     def statistics(self, w, *, min_waves=3):
@@ -290,15 +294,19 @@ class WindowedWaves:
         tuple of numpy.ndarray
             ``(Hs [m], Te [s], n_waves, held)`` per instant.
         """
-        total = w.sum(1, keepdims=True)
         cum = np.cumsum(w, 1)
-        eff = np.clip(np.minimum(cum, total / 3.0) - (cum - w), 0.0, None)
+        third = cum[:, -1:] / 3.0
+        # weight of each wave inside the top third: min(cum, third) − (cum − w), ≥ 0
+        eff = np.minimum(cum, third)
+        eff -= cum
+        eff += w
+        np.maximum(eff, 0.0, out=eff)
         norm = eff.sum(1)
-        n = (w > 0).sum(1)
+        n = np.count_nonzero(w, axis=1)
         ok = (n >= min_waves) & (norm > 0)
         with np.errstate(invalid="ignore", divide="ignore"):
-            hs = np.where(ok, (eff * self.height).sum(1) / norm, np.nan)
-            te = np.where(ok, (eff * self.period).sum(1) / norm, np.nan)
+            hs = np.where(ok, np.einsum("ij,ij->i", eff, self.height) / norm, np.nan)
+            te = np.where(ok, np.einsum("ij,ij->i", eff, self.period) / norm, np.nan)
         return _hold(hs, ok), _hold(te, ok), n, ~ok
 
 
