@@ -72,8 +72,11 @@ def test_scheduled_tmds_follow_the_commanded_k_and_c(scheduled_run):
     t = ds["time"].values
     edges = (*SWITCHES, case.tmax)
     for w in range(len(SWITCHES)):
-        # skip one output step each side of a switch (ROSCO's command takes effect there)
-        sel = (t > edges[w] + 0.2) & (t < edges[w + 1] - 0.2)
+        # every sample of the window, the switch instant included: the new K and C must act
+        # from t_i on (the schedule file's breakpoint pairs make ROSCO step there)
+        sel = (t >= edges[w] - 1e-9) & (
+            (t < edges[w + 1] - 1e-9) | (w == len(SWITCHES) - 1)
+        )
         for i, n in enumerate((1, 2, 3)):
             u = ds[f"SStC{n}_ZQ"].values[sel]
             v = ds[f"SStC{n}_ZQD"].values[sel]
