@@ -335,6 +335,14 @@ def test_output_step_must_be_a_multiple_of_the_integration_step(tmp_path):
         write_case_deck(case, tmp_path, DeckSettings())
 
 
+def test_duration_must_be_a_multiple_of_the_output_step(tmp_path):
+    case = Case(
+        _elevation(), constant_schedule([1e6] * 3, [1e5] * 3), dt=0.1, duration=30.05
+    )
+    with pytest.raises(DeckError, match="duration 30.05 s must be a whole multiple"):
+        write_case_deck(case, tmp_path, DeckSettings())
+
+
 def test_case_file_round_trip(tmp_path):
     case = _scheduled_case()
     write_dataset(case_to_dataset(case), tmp_path / "c.nc")

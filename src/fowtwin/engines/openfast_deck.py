@@ -30,6 +30,7 @@ import json
 import logging
 import math
 import os
+import threading
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -63,6 +64,10 @@ __all__ = [
 ]
 
 logger = logging.getLogger(__name__)
+
+#: openfast_io prints; its output is captured with redirect_stdout, which swaps the global
+#: sys.stdout, so concurrent deck writers (simulate_batch workers) take turns.
+_STDOUT_LOCK = threading.Lock()
 
 #: fowtwin's OpenFAST fragments (repository root ``openfast_templates/``).
 TEMPLATES_DIR = Path(__file__).resolve().parents[3] / "openfast_templates"
@@ -652,7 +657,7 @@ def _base_deck(deck_dir, templates_dir):
     reader.path2dll = str(rosco_discon_library())
     chatter = io.StringIO()
     try:
-        with contextlib.redirect_stdout(chatter):
+        with _STDOUT_LOCK, contextlib.redirect_stdout(chatter):
             reader.execute()
             stc = reader.read_StC(
                 str(_templates_dir(templates_dir) / "hull_tmd_StC.dat")
@@ -741,6 +746,12 @@ def write_case_deck(case, case_dir, settings=None):
             f"{case.fidelity} integration step {dt} s (engine.openfast.{case.fidelity}.dt)"
         )
     tmax = case.tmax
+    steps = tmax / case.dt
+    if abs(steps - round(steps)) > 1e-6:
+        raise DeckError(
+            f"case {case.name}: duration {tmax} s must be a whole multiple of the output step "
+            f"dt = {case.dt} s (OpenFAST's last output would fall short of TMax)"
+        )
 
     _apply(vt, _template(tdir, "common.yaml"), "common.yaml")
     if not settings.wind:
@@ -840,7 +851,7 @@ def write_case_deck(case, case_dir, settings=None):
     writer.FAST_runDirectory = str(case_dir)
     writer.FAST_namingOut = DECK_ROOT
     chatter = io.StringIO()
-    with contextlib.redirect_stdout(chatter):
+    with _STDOUT_LOCK, contextlib.redirect_stdout(chatter):
         writer.execute()
     elev = write_elevation_file(rows, case_dir / f"{DECK_ROOT}.Elev")
     validate_elevation_file(elev, wave_dt=wave_dt, wave_tmax=wave_tmax, tmax=tmax)
