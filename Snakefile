@@ -20,7 +20,10 @@ include: "workflow/rules/waves.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/characterization.smk"
 include: "workflow/rules/detection.smk"
+include: "workflow/rules/lookup.smk"
+include: "workflow/rules/schedule.smk"
 include: "workflow/rules/runs.smk"
+include: "workflow/rules/postpro.smk"
 
 
 rule all:
@@ -30,4 +33,7 @@ rule all:
         rules.engine.input,
         rules.characterization.input,
         rules.detection.input,
+        rules.lookup.input,
+        rules.schedule.input,
         rules.runs.input,
+        rules.postpro.input,

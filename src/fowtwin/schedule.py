@@ -19,6 +19,7 @@ import numpy as np
 
 from fowtwin.engines import TMDS, make_schedule
 from fowtwin.lookup import interpolate_damping
+from fowtwin.tmd import stiffness_for_frequency
 
 __all__ = [
     "CONTROLLERS",
@@ -64,8 +65,13 @@ def stiffness_command(frequency, a, b):
     numpy.ndarray, shape (n, 3)
         Stiffness k_i = (f0 / a_i)^(1/b_i). [N m-1]
     """
-    f = np.asarray(frequency, dtype=float)[:, None]
-    return (f / np.asarray(a, float)[None, :]) ** (1.0 / np.asarray(b, float)[None, :])
+    f = np.asarray(frequency, dtype=float)
+    return np.column_stack(
+        [
+            stiffness_for_frequency(f, float(ai), float(bi))
+            for ai, bi in zip(a, b, strict=True)
+        ]
+    )
 
 
 def controller_schedule(
@@ -174,12 +180,13 @@ def schedule_on_grid(schedule, time):
 
 
 def read_calibration(path):
-    """Per-TMD calibration (a, b of eq. 10) from the characterization stage's Table 5 CSV.
+    """Per-TMD calibration (a, b of eq. 10) fitted by the characterization stage.
 
     Parameters
     ----------
     path : str or path-like
-        ``results/tables/table5_tmd_calibration.csv`` with columns ``tmd``, ``a``, ``b``.
+        ``results/characterization/tmd_sid.nc`` (``calibration_a``, ``calibration_b`` on
+        ``tmd``).
 
     Returns
     -------
@@ -188,23 +195,24 @@ def read_calibration(path):
 
     Raises
     ------
+    fowtwin.errors.DatasetError
+        If the file is unreadable or lacks the calibration.
     ValueError
-        If the file lacks a column or a TMD.
+        If a TMD is missing or a coefficient is not positive and finite.
     """
-    import pandas as pd
+    from fowtwin.io import read_dataset
 
-    df = pd.read_csv(path)
-    missing = {"tmd", "a", "b"} - set(df.columns)
-    if missing:
-        raise ValueError(f"{path}: calibration table lacks column(s) {sorted(missing)}")
-    df = df.set_index("tmd")
-    absent = [n for n in TMDS if n not in df.index]
+    sid = read_dataset(path, required=["calibration_a", "calibration_b"], dims=["tmd"])
+    absent = [n for n in TMDS if n not in sid["tmd"].values]
     if absent:
-        raise ValueError(f"{path}: calibration table has no row for TMD(s) {absent}")
-    return {
-        "a": [float(df.loc[n, "a"]) for n in TMDS],
-        "b": [float(df.loc[n, "b"]) for n in TMDS],
-    }
+        raise ValueError(f"{path}: no calibration for TMD(s) {absent}")
+    a = [float(sid["calibration_a"].sel(tmd=n)) for n in TMDS]
+    b = [float(sid["calibration_b"].sel(tmd=n)) for n in TMDS]
+    if not all(np.isfinite(v) and v > 0 for v in a + b):
+        raise ValueError(
+            f"{path}: calibration coefficients must be positive, got a={a}, b={b}"
+        )
+    return {"a": a, "b": b}
 
 
 def run_case(test, schedule, *, fidelity, dt, name):

@@ -40,8 +40,12 @@ rule simulate_case:
         "../../scripts/simulate_case.py"
 
 
-# The runs of the study are requested by the schedule stage (results/runs/{controller}_{test}.nc);
-# this target lists none until that stage writes its case files.
+# The runs of the study: every controller of the schedule stage on every test (the schedule
+# stage writes their case files results/cases/{controller}_{test}.nc).
 rule runs:
     input:
-        [],
+        expand(
+            "results/runs/{controller}_{test}.nc",
+            controller=config["schedule"]["controllers"],
+            test=config["tests"],
+        ),

@@ -13,7 +13,7 @@ rule tmd_schedule:
             else [f"results/detection/{w.controller}_{w.test}.nc"]
         ),
         calibration=(
-            ["results/tables/table5_tmd_calibration.csv"]
+            ["results/characterization/tmd_sid.nc"]
             if config["schedule"]["calibration"] == "characterization"
             else []
         ),

@@ -1,0 +1,135 @@
+"""K/C schedules: eqs 8-10, calibration round trip, controllers, case assembly."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from fowtwin import lookup, schedule, tmd
+
+MASS = 686000.0
+
+
+@pytest.fixture
+def table():
+    return lookup.lookup_table(
+        ["SS1", "SS2", "SS3", "SS4"],
+        [8.0, 10.5, 11.5, 13.0],
+        [0.05, 0.3, 0.8, 0.5],
+        mass=MASS,
+    )
+
+
+def test_ideal_calibration_is_eq8():
+    cal = schedule.ideal_calibration(MASS)
+    f0 = np.array([1 / 8.0, 1 / 13.0])
+    k = schedule.stiffness_command(f0, cal["a"], cal["b"])
+    np.testing.assert_allclose(k, ((2 * np.pi * f0) ** 2 * MASS)[:, None] * np.ones(3))
+
+
+def test_stiffness_command_inverts_calibration():
+    a, b = [0.1687, 0.1938, 0.1789], [0.4011, 0.3714, 0.3957]  # Table 5 of the study
+    f0 = np.linspace(0.07, 0.12, 5)
+    k = schedule.stiffness_command(f0, a, b)
+    for i in range(3):
+        np.testing.assert_allclose(
+            tmd.calibrated_frequency(k[:, i], a[i], b[i]), f0, rtol=1e-12
+        )
+
+
+def test_fixed_schedule_is_one_row_of_the_block_tuning(table):
+    s = schedule.controller_schedule(
+        "fixed",
+        table,
+        calibration=schedule.ideal_calibration(MASS),
+        fixed_sea_state="SS2",
+    )
+    assert s.sizes["time"] == 1 and float(s["time"][0]) == 0.0
+    np.testing.assert_allclose(
+        s["stiffness"].values[0], float(table["stiffness"].sel(sea_state="SS2"))
+    )
+    np.testing.assert_allclose(
+        s["damping"].values[0], float(table["damping"].sel(sea_state="SS2"))
+    )
+
+
+def test_detector_schedule_follows_te_and_starts_from_design(table):
+    t = np.arange(30.0, 301.0, 30.0)
+    te = np.array([np.nan, 8.0, 9.25, 10.5, 11.0, 11.5, 12.25, 13.0, 14.0, 13.0])
+    det = xr.Dataset({"Te_detected": ("time", te)}, coords={"time": t})
+    s = schedule.controller_schedule(
+        "cssc",
+        table,
+        calibration=schedule.ideal_calibration(MASS),
+        detection=det,
+        fixed_sea_state="SS2",
+    )
+    assert float(s["time"][0]) == 0.0 and s.sizes["time"] == t.size + 1
+    np.testing.assert_allclose(
+        s["Te"].values[:2], 10.5
+    )  # design tuning until the first estimate
+    k = s["stiffness"].sel(tmd=1).values
+    np.testing.assert_allclose(k[2:], (2 * np.pi / te[1:]) ** 2 * MASS)
+    c = s["damping"].sel(tmd=1).values
+    c_tab = dict(zip(table["sea_state"].values, table["damping"].values, strict=True))
+    assert c[2] == pytest.approx(c_tab["SS1"])  # Te = 8.0 s: SS1's C
+    assert c[3] == pytest.approx((c_tab["SS1"] + c_tab["SS2"]) / 2)  # midway in Te
+    assert c[-2] == pytest.approx(c_tab["SS4"])  # beyond the table: held
+    np.testing.assert_array_equal(s["stiffness"].sel(tmd=2), s["stiffness"].sel(tmd=3))
+
+
+def test_detector_schedule_rejects_bad_periods(table):
+    det = xr.Dataset(
+        {"Te_detected": ("time", [9.0, np.nan, 10.0])}, coords={"time": [0.0, 30, 60]}
+    )
+    with pytest.raises(ValueError, match="after the first estimate"):
+        schedule.controller_schedule(
+            "cssc", table, calibration=schedule.ideal_calibration(MASS), detection=det
+        )
+    with pytest.raises(ValueError, match="unknown controller"):
+        schedule.controller_schedule(
+            "mpc", table, calibration=schedule.ideal_calibration(MASS)
+        )
+    with pytest.raises(ValueError, match="not in the lookup"):
+        schedule.controller_schedule(
+            "fixed",
+            table,
+            calibration=schedule.ideal_calibration(MASS),
+            fixed_sea_state="SS9",
+        )
+
+
+def test_read_calibration(tmp_path):
+    from fowtwin.errors import DatasetError
+    from fowtwin.io import write_dataset
+
+    sid = xr.Dataset(
+        {
+            "calibration_a": ("tmd", [0.1, 0.2, 0.3]),
+            "calibration_b": ("tmd", [0.5, 0.5, 0.5]),
+        },
+        coords={"tmd": [1, 2, 3]},
+    )
+    write_dataset(sid, tmp_path / "sid.nc")
+    assert schedule.read_calibration(tmp_path / "sid.nc") == {
+        "a": [0.1, 0.2, 0.3],
+        "b": [0.5] * 3,
+    }
+    write_dataset(sid.drop_vars("calibration_b"), tmp_path / "bad.nc")
+    with pytest.raises(DatasetError, match="calibration_b"):
+        schedule.read_calibration(tmp_path / "bad.nc")
+
+
+def test_run_case_round_trip(table):
+    from fowtwin.engines import case_from_dataset, case_to_dataset
+
+    t = np.arange(0, 100, 0.5)
+    test = xr.Dataset({"Wave1Elev": ("time", np.sin(t / 3))}, coords={"time": t})
+    s = schedule.controller_schedule(
+        "fixed",
+        table,
+        calibration=schedule.ideal_calibration(MASS),
+        fixed_sea_state="SS1",
+    )
+    case = schedule.run_case(test, s, fidelity="full", dt=0.05, name="fixed_x")
+    back = case_from_dataset(case_to_dataset(case))
+    assert back.case_id == case.case_id
