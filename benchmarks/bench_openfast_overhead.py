@@ -81,7 +81,8 @@ def main():
         write_case_deck(case, tmp / "warm", settings)  # reads the base deck once
         counter = iter(range(10**6))
         deck_s = _median_time(
-            lambda: write_case_deck(case, tmp / f"d{next(counter)}", settings), args.repeat
+            lambda: write_case_deck(case, tmp / f"d{next(counter)}", settings),
+            args.repeat,
         )
         start = (
             "import time; t=time.perf_counter(); "
@@ -108,12 +109,18 @@ def main():
             _fake_outb(outb, channels, round(case.tmax / case.dt) + 1)
         harvest_s = _median_time(
             lambda: harvest(
-                outb, channels=channels, tmax=case.tmax, dt_out=case.dt, max_mean_heave_m=1e9
+                outb,
+                channels=channels,
+                tmax=case.tmax,
+                dt_out=case.dt,
+                max_mean_heave_m=1e9,
             ),
             args.repeat,
         )
 
-    print(f"case: {case.tmax:g} s simulated, {case.fidelity} fidelity, output dt {case.dt} s")
+    print(
+        f"case: {case.tmax:g} s simulated, {case.fidelity} fidelity, output dt {case.dt} s"
+    )
     print(f"deck writing (median of {args.repeat}): {deck_s:.3f} s")
     print(f"harvest      (median of {args.repeat}): {harvest_s:.3f} s")
     print(f"fresh process: import openfast_io/rosco + read base deck (median of 3): "
@@ -123,7 +130,9 @@ def main():
         return
     per_case = deck_s + harvest_s
     print(f"OpenFAST run (wall): {run_s:.1f} s with {exe}")
-    print(f"overhead per case (deck + harvest): {100 * per_case / run_s:.2f} % of the run")
+    print(
+        f"overhead per case (deck + harvest): {100 * per_case / run_s:.2f} % of the run"
+    )
     print(
         "overhead incl. a fresh process per case (one Snakemake job): "
         f"{100 * (per_case + process_s) / run_s:.2f} %"
