@@ -1,4 +1,5 @@
-"""The ``fowtwin`` command line: ``fowtwin check-config FILE [FILE ...]``."""
+"""The ``fowtwin`` command line: ``fowtwin check-config FILE [FILE ...]``,
+``fowtwin verify ARCHIVE [ARCHIVE ...]``."""
 
 from __future__ import annotations
 
@@ -20,6 +21,14 @@ def _check_config(args):
     )
 
 
+def _verify(args):
+    from fowtwin.archive import verify_archive
+
+    for path in args.archives:
+        names = verify_archive(path)
+        print(f"{path}: OK, {len(names)} files match the SHA-256 manifest")
+
+
 def main(argv=None):
     """Entry point of the ``fowtwin`` console script; returns the exit code."""
     parser = argparse.ArgumentParser(prog="fowtwin", description=__doc__)
@@ -34,6 +43,12 @@ def main(argv=None):
         "--schema", default=None, help="JSON schema (default: config/schema.yaml)"
     )
     p.set_defaults(func=_check_config)
+    p = sub.add_parser(
+        "verify",
+        help="check study archives (.tar.gz or extracted folder) against their manifest",
+    )
+    p.add_argument("archives", nargs="+", metavar="ARCHIVE", help="fowtwin-*.tar.gz")
+    p.set_defaults(func=_verify)
     args = parser.parse_args(argv)
     try:
         args.func(args)

@@ -82,10 +82,26 @@ rule wave_figures:
         convergence="results/waves/duration_convergence.nc",
         tests=expand("results/waves/test_{test}.nc", test=config["tests"]),
     output:
-        fig01="results/figures/fig01_duration_error.png",
-        fig02="results/figures/fig02_hs_1h_3h.png",
-        fig03="results/figures/fig03_tp_1h_3h.png",
-        fig04="results/figures/fig04_test_design.png",
+        fig01=report(
+            "results/figures/fig01_duration_error.png",
+            caption="../report/fig01.rst",
+            category="Waves",
+        ),
+        fig02=report(
+            "results/figures/fig02_hs_1h_3h.png",
+            caption="../report/fig02.rst",
+            category="Waves",
+        ),
+        fig03=report(
+            "results/figures/fig03_tp_1h_3h.png",
+            caption="../report/fig03.rst",
+            category="Waves",
+        ),
+        fig04=report(
+            "results/figures/fig04_test_design.png",
+            caption="../report/fig04.rst",
+            category="Waves",
+        ),
     log:
         "logs/waves/wave_figures.log",
     params:
