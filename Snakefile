@@ -24,6 +24,8 @@ include: "workflow/rules/lookup.smk"
 include: "workflow/rules/schedule.smk"
 include: "workflow/rules/runs.smk"
 include: "workflow/rules/postpro.smk"
+include: "workflow/rules/sweeps.smk"
+include: "workflow/rules/report.smk"
 
 
 rule all:
@@ -37,3 +39,4 @@ rule all:
         rules.schedule.input,
         rules.runs.input,
         rules.postpro.input,
+        rules.sweeps.input,
