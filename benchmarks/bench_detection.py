@@ -11,6 +11,8 @@ Usage: python benchmarks/bench_detection.py [--repeat 5] [--stage]
 """
 
 import argparse
+import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -102,10 +104,16 @@ def main():
                 sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"),
                 "-d", wd, "--cores", "2", "--quiet", "all", "--", "detection",
             ]  # fmt: skip
+            load = os.getloadavg()[0]
             t0 = time.perf_counter()
+            r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
             subprocess.run(cmd, check=True, capture_output=True)
+            r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
             print(
-                f"whole detection stage via Snakemake, --cores 2: {time.perf_counter() - t0:.1f} s"
+                "whole detection stage via Snakemake, --cores 2: "
+                f"{time.perf_counter() - t0:.1f} s wall, {cpu:.1f} s CPU "
+                f"(1-min load average at the start: {load:.1f})"
             )
 
 
