@@ -36,6 +36,20 @@ every checkpoint: the Mersenne-Twister state as its 625 integers (lossless), the
 as JSON text (its 128-bit integers written exactly). Resuming from a checkpoint is therefore
 bit-identical to an uninterrupted run, whatever the number of generations per step.
 
+Workflow use (``workflow/rules/detection.smk``): a stage registers problems in the dict
+``GA_PROBLEMS`` (problem name -> entry) and the generic rules build
+``results/ga/{problem}/gen{g:03d}.nc`` -> ``best.nc``. An entry holds
+
+* ``problem``: settings for :meth:`Problem.from_mapping` (``genes``, ``population``,
+  ``generations``, ``seed``, ``gens_per_step``, operator fields); :func:`problem_settings`
+  builds it from gene bounds and a config ``ga`` block;
+* ``mode``: ``"batch"`` (a job advances ``gens_per_step`` generations, each population in one
+  evaluator call) or ``"scatter"`` (per generation an ask job, one job per individual and a
+  gather job; :func:`run_ask_step`, :func:`run_individual_step`, :func:`run_tell_step`);
+* ``evaluator``: ``"package.module:factory"``, where ``factory(inputs, **options)`` returns a
+  batch evaluator; ``inputs``: named input files (passed to the factory as paths);
+  ``options``: plain keyword arguments of the factory; ``provenance``: file attributes.
+
 References
 ----------
 .. [1] F.-A. Fortin et al., "DEAP: Evolutionary Algorithms Made Easy", JMLR 13, 2171-2175,
