@@ -20,10 +20,12 @@ import itertools
 import logging
 import re
 from collections.abc import Mapping
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import xarray as xr
+import yaml
 
 from fowtwin.errors import ConfigError, DatasetError
 from fowtwin.io import read_dataset
@@ -234,7 +236,9 @@ def config_problems(config, *, schema_path=None):
         One message per problem, naming the key, the value and what is allowed.
     """
     # imported here because fowtwin.config imports this module
-    from fowtwin.config import validate_config
+    from fowtwin import config as cfgmod
+
+    schema = None
 
     for name, spec in (config.get("sweeps") or {}).items():
         base = f"sweeps.{name}"
@@ -270,14 +274,21 @@ def config_problems(config, *, schema_path=None):
             continue
         for values in table.to_dict("records"):
             label = ", ".join(f"{p}={v!r}" for p, v in values.items())
-            try:
-                validate_config(point_config(config, spec, values), schema_path)
-            except ConfigError as err:
-                for line in str(err).splitlines()[1:]:
-                    yield (
-                        f"config key '{base}.parameters' (point {label}): the point's "
-                        f"config is invalid: {line.strip().removeprefix('- ')}"
+            if schema is None:  # read once: the schema file is large
+                schema = yaml.safe_load(
+                    Path(schema_path or cfgmod.DEFAULT_SCHEMA).read_text(
+                        encoding="utf-8"
                     )
+                )
+            point = point_config(config, spec, values)
+            messages = cfgmod._schema_errors(point, schema)
+            if not messages:
+                messages = [m for check in cfgmod.CHECKS for m in check(point)]
+            for msg in messages:
+                yield (
+                    f"config key '{base}.parameters' (point {label}): the point's "
+                    f"config is invalid: {msg}"
+                )
 
 
 def aggregate_points(

@@ -25,6 +25,7 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from .conftest import REPO, TINY
 
@@ -249,6 +250,18 @@ def slurm_cluster():
         cluster.stop()
 
 
+def _small_sweep(path):
+    """Config over the tiny one: its sweep with one seed (two points), to keep the test short."""
+    sweep = yaml.safe_load(TINY.read_text())["sweeps"]["ramp_seed"]
+    seed = sweep["parameters"]["seed"]["values"][:1]
+    path.write_text(
+        yaml.safe_dump(
+            {"sweeps": {"ramp_seed": {"parameters": {"seed": {"values": seed}}}}}
+        )
+    )
+    return len(sweep["parameters"]["ramp_s"]["values"]) * len(seed)
+
+
 def _snakemake(workdir, *args, env, timeout):
     cmd = [
         "timeout",
@@ -264,6 +277,7 @@ def _snakemake(workdir, *args, env, timeout):
         str(workdir),
         "--configfile",
         str(TINY),
+        str(workdir.parent / "small_sweep.yaml"),
         *args,
     ]
     workdir.mkdir(parents=True, exist_ok=True)
@@ -295,6 +309,7 @@ def _digests(root):
 def test_sweep_through_slurm_equals_local_run(slurm_cluster, tmp_path):
     env = slurm_cluster
     wd_slurm, wd_local = tmp_path / "slurm", tmp_path / "local"
+    points = _small_sweep(tmp_path / "small_sweep.yaml")
     log = _snakemake(
         wd_slurm,
         "--profile",
@@ -310,8 +325,9 @@ def test_sweep_through_slurm_equals_local_run(slurm_cluster, tmp_path):
         timeout=SLURM_TIMEOUT_S,
     )
     ids = re.findall(r"has been submitted with SLURM jobid (\d+)", log)
-    # 4 sweep points (one test train each), the aggregate and the figure
-    assert len(ids) == 6, log[-4000:]
+    # one job per sweep point (its test train), the aggregate and the figure
+    assert len(ids) == points + 2, log[-4000:]
+    assert len(set(ids)) == len(ids)
     for jobid in ids:
         show = _run(["scontrol", "show", "job", jobid], env=env).stdout
         assert "JobState=COMPLETED" in show, show

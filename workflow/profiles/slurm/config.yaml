@@ -37,10 +37,21 @@ set-resources:
     runtime: 120
     mem_mb: 4000
     cpus_per_task: 1
+  # GA with mode: scatter: one engine evaluation of one individual per job (fan-out).
+  ga_evaluate_individual:
+    runtime: 120
+    mem_mb: 4000
+    cpus_per_task: 1
+  ga_ask:
+    runtime: 10
+    mem_mb: 1000
   build_surrogate:
     runtime: 30
     mem_mb: 4000
   duration_convergence:
+    runtime: 30
+    mem_mb: 4000
+  postpro_responses:
     runtime: 30
     mem_mb: 4000
   sweep_aggregate:
