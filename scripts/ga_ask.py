@@ -4,7 +4,8 @@ from fowtwin.ga import run_ask_step
 from fowtwin.logs import script_logger
 
 script_logger(snakemake.log[0])
-p = snakemake.params
-run_ask_step(problem=p.problem, name=p.name, generation=p.generation,
-             output=snakemake.output.ask, checkpoint=snakemake.input.get("checkpoint"),
-             provenance=p.provenance)
+run_ask_step(
+    **dict(snakemake.params.items()),
+    checkpoint=snakemake.input.get("checkpoint"),
+    output=snakemake.output.ask,
+)

@@ -4,8 +4,10 @@ from fowtwin.ga import run_individual_step
 from fowtwin.logs import script_logger
 
 script_logger(snakemake.log[0])
-p = snakemake.params
 inputs = dict(snakemake.input.items())
-run_individual_step(ask_path=inputs.pop("ask"), index=p.index, evaluator=p.evaluator,
-                    output=snakemake.output.individual, evaluator_inputs=inputs,
-                    evaluator_options=p.options, provenance=p.provenance)
+run_individual_step(
+    **dict(snakemake.params.items()),
+    ask_path=inputs.pop("ask"),
+    evaluator_inputs=inputs,
+    output=snakemake.output.individual,
+)

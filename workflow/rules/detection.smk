@@ -91,7 +91,7 @@ rule ga_evaluate_individual:
     params:
         index=lambda w: int(w.i),
         evaluator=lambda w: GA_PROBLEMS[w.problem]["evaluator"],
-        options=lambda w: GA_PROBLEMS[w.problem]["options"],
+        evaluator_options=lambda w: GA_PROBLEMS[w.problem]["options"],
         provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
     script:
         "../../scripts/ga_individual.py"
