@@ -222,11 +222,13 @@ FAULTS = [
 
 
 @pytest.mark.parametrize(("mode", "match"), FAULTS, ids=[m for m, _ in FAULTS])
-def test_faults_are_detected_and_name_case_and_log(tmp_path, mode, match):
+def test_faults_are_detected_and_name_case_and_log(tmp_path, mode, match, caplog):
     exe = _fake(tmp_path, mode)
     case = _case()
     with pytest.raises(EngineError, match=match) as info:
         of.simulate(case, **_options(tmp_path, exe))
+    # the end of OpenFAST's own log is copied into fowtwin's log (the rule's log)
+    assert any("last lines of" in r.getMessage() for r in caplog.records)
     err = info.value
     assert err.case_id == case.case_id and case.case_id in str(err)
     assert err.log_path is not None and str(err.log_path) in str(err)

@@ -221,29 +221,33 @@ def simulate(
             case.tmax,
             case.fidelity,
         )
-        result = run_openfast(
-            fst,
-            executable=exe,
-            timeout_s=float(timeout_s),
-            log_path=log_path,
-            case_id=case_id,
-        )
-        check_log(result, case_id=case_id)
-        t0 = time.perf_counter()
-        suffix = ".out" if settings.output_format == "text" else ".outb"
-        # OpenFAST's SStCn_Fzi includes the TMD weight carried by the preload (-m g); the
-        # common schema (and the surrogate) gives the spring-damper force K u + C u'
-        weight = settings.tmd_mass * deck_gravity(settings)
-        ds = harvest(
-            case_dir / f"{DECK_ROOT}{suffix}",
-            channels=output_channels(case.fidelity),
-            tmax=case.tmax,
-            dt_out=case.dt,
-            offsets={f"SStC{n}_F{a}": weight for n in TMDS for a in ("zi", "zl")},
-            max_mean_heave_m=float(max_mean_heave_m),
-            case_id=case_id,
-            log_path=log_path,
-        )
+        try:
+            result = run_openfast(
+                fst,
+                executable=exe,
+                timeout_s=float(timeout_s),
+                log_path=log_path,
+                case_id=case_id,
+            )
+            check_log(result, case_id=case_id)
+            t0 = time.perf_counter()
+            suffix = ".out" if settings.output_format == "text" else ".outb"
+            # OpenFAST's SStCn_Fzi includes the TMD weight carried by the preload (-m g); the
+            # common schema (and the surrogate) gives the spring-damper force K u + C u'
+            weight = settings.tmd_mass * deck_gravity(settings)
+            ds = harvest(
+                case_dir / f"{DECK_ROOT}{suffix}",
+                channels=output_channels(case.fidelity),
+                tmax=case.tmax,
+                dt_out=case.dt,
+                offsets={f"SStC{n}_F{a}": weight for n in TMDS for a in ("zi", "zl")},
+                max_mean_heave_m=float(max_mean_heave_m),
+                case_id=case_id,
+                log_path=log_path,
+            )
+        except EngineError:
+            _log_tail(log_path)
+            raise
         t_harvest = time.perf_counter() - t0
         ds.attrs.update(
             engine="openfast",
@@ -341,6 +345,16 @@ def config_problems(config):
 
 
 # --- case folders ----------------------------------------------------------------------------
+
+
+def _log_tail(log_path, lines=15):
+    """Copy the end of OpenFAST's own log into fowtwin's log (the Snakemake rule's log)."""
+    try:
+        text = Path(log_path).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return
+    tail = [ln.rstrip() for ln in text.splitlines() if ln.strip()][-lines:]
+    logger.error("last lines of %s:\n%s", log_path, "\n".join(tail))
 
 
 @contextlib.contextmanager
