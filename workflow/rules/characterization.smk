@@ -7,7 +7,11 @@ rule characterization_static:
     input:
         model="results/model/surrogate.nc",
     output:
-        csv="results/tables/table6_static.csv",
+        csv=report(
+            "results/tables/table6_static.csv",
+            caption="../report/table6.rst",
+            category="Characterization",
+        ),
         md="results/tables/table6_static.md",
     log:
         "logs/characterization/characterization_static.log",
@@ -49,7 +53,11 @@ rule characterization_tmd_sid:
         model="results/model/surrogate.nc",
     output:
         sid="results/characterization/tmd_sid.nc",
-        csv="results/tables/table5_tmd_calibration.csv",
+        csv=report(
+            "results/tables/table5_tmd_calibration.csv",
+            caption="../report/table5.rst",
+            category="Characterization",
+        ),
         md="results/tables/table5_tmd_calibration.md",
     log:
         "logs/characterization/characterization_tmd_sid.log",
@@ -65,8 +73,16 @@ rule characterization_figures:
         offset="results/characterization/offset.nc",
         decay="results/characterization/free_decay.nc",
     output:
-        fig12="results/figures/fig12_mooring_offset.png",
-        fig13="results/figures/fig13_free_decay.png",
+        fig12=report(
+            "results/figures/fig12_mooring_offset.png",
+            caption="../report/fig12.rst",
+            category="Characterization",
+        ),
+        fig13=report(
+            "results/figures/fig13_free_decay.png",
+            caption="../report/fig13.rst",
+            category="Characterization",
+        ),
     log:
         "logs/characterization/characterization_figures.log",
     script:

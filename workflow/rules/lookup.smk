@@ -39,7 +39,11 @@ rule lookup_table:
         trains=expand(LOOKUP_TRAIN, sea_state=config["sea_states"]),
     output:
         lookup="results/lookup/lookup.nc",
-        zeta="results/lookup/zeta.csv",
+        zeta=report(
+            "results/lookup/zeta.csv",
+            caption="../report/table4.rst",
+            category="Lookup and schedules",
+        ),
     log:
         "logs/lookup/lookup_table.log",
     params:
@@ -54,7 +58,11 @@ rule fig08_wave_region:
     input:
         trains=expand(LOOKUP_TRAIN, sea_state=config["sea_states"]),
     output:
-        figure="results/figures/fig08_wave_region.png",
+        figure=report(
+            "results/figures/fig08_wave_region.png",
+            caption="../report/fig08.rst",
+            category="Lookup and schedules",
+        ),
     log:
         "logs/lookup/fig08_wave_region.log",
     params:

@@ -43,7 +43,11 @@ rule table7_weighted:
     input:
         responses="results/postpro/responses_{test}.nc",
     output:
-        csv="results/tables/table7_weighted_{test}.csv",
+        csv=report(
+            "results/tables/table7_weighted_{test}.csv",
+            caption="../report/table7_test.rst",
+            category="Post-processing",
+        ),
         md="results/tables/table7_weighted_{test}.md",
     log:
         "logs/postpro/table7_weighted/{test}.log",
@@ -55,7 +59,11 @@ rule table7_study:
     input:
         responses=f"results/postpro/responses_{FIG_TEST}.nc",
     output:
-        csv="results/tables/table7_weighted.csv",
+        csv=report(
+            "results/tables/table7_weighted.csv",
+            caption="../report/table7.rst",
+            category="Post-processing",
+        ),
         md="results/tables/table7_weighted.md",
     log:
         "logs/postpro/table7_study.log",
@@ -70,11 +78,31 @@ rule postpro_figures:
         test=f"results/waves/test_{FIG_TEST}.nc",
         fixed=f"results/runs/fixed_{FIG_TEST}.nc",
     output:
-        fig14="results/figures/fig14_split_response.png",
-        fig15="results/figures/fig15_rao.png",
-        fig16="results/figures/fig16_ratio_vs_fixed.png",
-        fig17="results/figures/fig17_steepness.png",
-        fig18="results/figures/fig18_fssc_vs_cssc.png",
+        fig14=report(
+            "results/figures/fig14_split_response.png",
+            caption="../report/fig14.rst",
+            category="Post-processing",
+        ),
+        fig15=report(
+            "results/figures/fig15_rao.png",
+            caption="../report/fig15.rst",
+            category="Post-processing",
+        ),
+        fig16=report(
+            "results/figures/fig16_ratio_vs_fixed.png",
+            caption="../report/fig16.rst",
+            category="Post-processing",
+        ),
+        fig17=report(
+            "results/figures/fig17_steepness.png",
+            caption="../report/fig17.rst",
+            category="Post-processing",
+        ),
+        fig18=report(
+            "results/figures/fig18_fssc_vs_cssc.png",
+            caption="../report/fig18.rst",
+            category="Post-processing",
+        ),
     log:
         "logs/postpro/postpro_figures.log",
     script:

@@ -58,7 +58,11 @@ rule fig09_kc_schedule:
         ),
         test=f"results/waves/test_{FIG_TEST}.nc",
     output:
-        figure="results/figures/fig09_kc_schedule.png",
+        figure=report(
+            "results/figures/fig09_kc_schedule.png",
+            caption="../report/fig09.rst",
+            category="Lookup and schedules",
+        ),
     log:
         "logs/schedule/fig09_kc_schedule.log",
     params:
