@@ -116,7 +116,11 @@ rule ga_figure:
     input:
         best="results/ga/{problem}/best.nc",
     output:
-        figure="results/figures/ga_{problem}.png",
+        figure=report(
+            "results/figures/ga_{problem}.png",
+            caption="../report/ga.rst",
+            category="Detection",
+        ),
     log:
         "logs/ga/ga_figure/{problem}.log",
     wildcard_constraints:
@@ -156,7 +160,11 @@ rule table3_detection:
             test=config["tests"],
         ),
     output:
-        csv="results/tables/table3_detection.csv",
+        csv=report(
+            "results/tables/table3_detection.csv",
+            caption="../report/table3.rst",
+            category="Detection",
+        ),
         md="results/tables/table3_detection.md",
     log:
         "logs/detection/table3_detection.log",
@@ -172,7 +180,11 @@ rule fig06_estimated_period:
             test=FIG06_TEST,
         ),
     output:
-        figure="results/figures/fig06_estimated_period.png",
+        figure=report(
+            "results/figures/fig06_estimated_period.png",
+            caption="../report/fig06.rst",
+            category="Detection",
+        ),
     log:
         "logs/detection/fig06_estimated_period.log",
     script:
