@@ -119,7 +119,7 @@ rule ga_figure:
         figure=report(
             "results/figures/ga_{problem}.png",
             caption="../report/ga.rst",
-            category="Detection",
+            category="GA convergence",
         ),
     log:
         "logs/ga/ga_figure/{problem}.log",
