@@ -1,10 +1,12 @@
 """Snakemake script: the study archive (outputs, config, provenance, SHA-256 manifest)."""
 
-from fowtwin.archive import collect_provenance, write_archive
+from fowtwin.archive import collect_provenance, recorded_upstream, write_archive
 from fowtwin.logs import script_logger
 
 script_logger(snakemake.log[0])
-files = {str(p): str(p) for p in snakemake.input.files}
+paths, jobs = recorded_upstream(snakemake.input.files)
 cfg = snakemake.params.config
-prov = collect_provenance(files.values(), config=cfg, repo=snakemake.params.repo)
-write_archive(snakemake.output.archive, files, config=cfg, provenance=prov)
+prov = collect_provenance(paths, config=cfg, repo=snakemake.params.repo, jobs=jobs)
+write_archive(
+    snakemake.output.archive, {p: p for p in paths}, config=cfg, provenance=prov
+)

@@ -4,6 +4,7 @@ import gzip
 import hashlib
 import io
 import subprocess
+import sys
 import tarfile
 
 import numpy as np
@@ -16,6 +17,7 @@ from fowtwin.archive import (
     ArchiveError,
     archive_name,
     collect_provenance,
+    recorded_upstream,
     verify_archive,
     write_archive,
 )
@@ -93,6 +95,7 @@ def test_contents_manifest_and_provenance(tmp_path, outputs):
         "outputs_first_written_utc",
         "outputs_last_written_utc",
         "archive_created_utc",
+        "jobs",
     }
     assert verify_archive(path) == sorted(names - {MANIFEST})
 
@@ -215,3 +218,39 @@ def test_gzip_header_has_no_name_or_time(tmp_path, outputs):
     assert raw[:2] == b"\x1f\x8b" and raw[4:8] == b"\x00\x00\x00\x00"  # MTIME = 0
     assert not raw[3] & 0x08  # no FNAME
     assert gzip.decompress(raw)
+
+
+def test_recorded_upstream_follows_snakemake_job_records(tmp_path):
+    """A real two-step Snakemake run: the target's recorded inputs are found, logs are not."""
+    (tmp_path / "Snakefile").write_text(
+        "rule a:\n"
+        "    output: 'results/a.nc'\n"
+        "    log: 'logs/a.log'\n"
+        "    shell: 'echo a > {output}; echo > {log}'\n"
+        "rule b:\n"
+        "    input: 'results/a.nc'\n"
+        "    output: 'results/' + 'd' * 60 + '/' + 'e' * 60 + '/' + 'f' * 60 + '/b.csv'\n"
+        "    shell: 'cat {input} > {output}'\n"
+        "rule c:\n"
+        "    input: rules.b.output\n"
+        "    output: 'results/c.png'\n"
+        "    shell: 'cat {input} > {output}'\n"
+    )
+    (tmp_path / "results").mkdir()
+    (tmp_path / "results" / "stale.nc").write_text("from an earlier config")
+    subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "1", "results/c.png"],
+        cwd=tmp_path,
+        check=True,
+        capture_output=True,
+    )
+    files, jobs = recorded_upstream(["results/c.png"], workdir=tmp_path)
+    deep = (
+        f"results/{'d' * 60}/{'e' * 60}/{'f' * 60}/b.csv"  # its record name > NAME_MAX
+    )
+    assert files == ["results/c.png", "results/a.nc", deep]
+    assert jobs["n_jobs"] == 3 and jobs["job_seconds"] >= 0
+    assert recorded_upstream(["results/x.nc"], workdir=tmp_path) == (
+        ["results/x.nc"],
+        {"n_jobs": 0},
+    )

@@ -25,6 +25,7 @@ from __future__ import annotations
 import gzip
 import hashlib
 import io
+import json
 import logging
 import os
 import platform
@@ -32,6 +33,7 @@ import subprocess
 import sys
 import tarfile
 import zlib
+from base64 import urlsafe_b64encode
 from collections.abc import Mapping
 from datetime import UTC, datetime
 from importlib.metadata import PackageNotFoundError, version
@@ -47,6 +49,7 @@ from fowtwin.io import atomic_path, config_sha256
 logger = logging.getLogger(__name__)
 
 __all__ = [
+    "ARCHIVED_SUFFIXES",
     "MANIFEST",
     "PACKAGES",
     "ArchiveError",
@@ -80,6 +83,9 @@ PACKAGES = (
 )
 
 _CHUNK = 1 << 20
+
+#: Upstream files (recorded job inputs) that go into the archive besides the targets.
+ARCHIVED_SUFFIXES = (".nc", ".csv", ".md", ".png")
 
 
 class ArchiveError(FowtwinError, ValueError):
@@ -196,7 +202,80 @@ def _configured_engine(config):
     return out
 
 
-def collect_provenance(paths, *, config, repo=None):
+def _metadata_record(metadata_dir, path):
+    """Snakemake's job record of an output file (JSON in ``.snakemake/metadata``), or None.
+
+    The record path is the URL-safe base64 of the file path, split into chunks of the file
+    system's name limit (Snakemake's ``persistence`` layout, record format 6).
+    """
+    metadata_dir = Path(metadata_dir)
+    max_len = os.pathconf(metadata_dir, "PC_NAME_MAX") if os.name == "posix" else 255
+    b64 = urlsafe_b64encode(str(path).encode()).decode()
+    parts = [b64[i : i + max_len - 1] for i in range(0, len(b64), max_len - 1)]
+    record = metadata_dir.joinpath(*["@" + p for p in parts[:-1]], parts[-1])
+    try:
+        return json.loads(record.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+
+
+def recorded_upstream(targets, *, workdir="."):
+    """The targets plus every result file their jobs read, recursively, as Snakemake recorded it.
+
+    Snakemake stores for each output the inputs of the job that made it (and its start and
+    end time) in ``.snakemake/metadata``; following these records from the targets gives the
+    datasets the study's outputs were derived from in this work dir (GA checkpoints, cases,
+    runs, ...), and no stale file of an earlier config.
+
+    Parameters
+    ----------
+    targets : iterable of str
+        Output paths relative to ``workdir`` (e.g. the inputs of ``rule all``).
+    workdir : str or path-like
+        The Snakemake work dir.
+
+    Returns
+    -------
+    files : list of str
+        The targets, then the recorded upstream files under ``results/`` whose name ends in
+        one of :data:`ARCHIVED_SUFFIXES`, sorted.
+    jobs : dict
+        ``n_jobs`` with a record, ``first_job_start_utc``, ``last_job_end_utc`` and
+        ``job_seconds`` (sum of job wall-clock times), or ``{"n_jobs": 0}``.
+    """
+    workdir = Path(workdir)
+    meta = workdir / ".snakemake" / "metadata"
+    targets = list(dict.fromkeys(str(t) for t in targets))
+    seen, todo, times = set(targets), list(targets), []
+    found = []
+    while todo:
+        path = todo.pop()
+        rec = _metadata_record(meta, path) if meta.is_dir() else None
+        if rec is None:
+            continue
+        if rec.get("starttime") and rec.get("endtime"):
+            times.append((float(rec["starttime"]), float(rec["endtime"])))
+        for inp in rec.get("input") or []:
+            inp = str(inp)
+            if inp in seen or not inp.startswith("results/"):
+                continue
+            seen.add(inp)
+            todo.append(inp)
+            if inp.endswith(ARCHIVED_SUFFIXES) and (workdir / inp).is_file():
+                found.append(inp)
+    jobs = {"n_jobs": len(times)}
+    if times:
+        jobs.update(
+            {
+                "first_job_start_utc": _utc(min(t[0] for t in times)),
+                "last_job_end_utc": _utc(max(t[1] for t in times)),
+                "job_seconds": round(sum(t[1] - t[0] for t in times), 1),
+            }
+        )
+    return targets + sorted(set(found) - set(targets)), jobs
+
+
+def collect_provenance(paths, *, config, repo=None, jobs=None):
     """Provenance record of an archive.
 
     Parameters
@@ -208,6 +287,8 @@ def collect_provenance(paths, *, config, repo=None):
         The resolved config (its ``engine.name`` is the configured engine).
     repo : str or path-like, optional
         The workflow's git checkout (for the commit and whether it had local changes).
+    jobs : Mapping, optional
+        Job timing from :func:`recorded_upstream`, stored under ``run_time.jobs``.
 
     Returns
     -------
@@ -216,8 +297,8 @@ def collect_provenance(paths, *, config, repo=None):
         it resolves to on this machine and its version, and the engines/versions recorded
         in the archived datasets), ``packages``, ``python``, ``platform``,
         ``git`` (commit, dirty) and ``run_time`` (UTC times as ISO 8601: first and last
-        output written, archive created). With ``SOURCE_DATE_EPOCH`` set, every time is
-        that value.
+        output written, archive created, and the recorded jobs' span and total time). With
+        ``SOURCE_DATE_EPOCH`` set, every time is that value and job times are left out.
     """
     paths = [Path(p) for p in paths]
     packages = {}
@@ -227,8 +308,10 @@ def collect_provenance(paths, *, config, repo=None):
         except PackageNotFoundError:
             packages[name] = None
     now = _now()
+    jobs = dict(jobs or {})
     if "SOURCE_DATE_EPOCH" in os.environ or not paths:
         first = last = now
+        jobs = {"n_jobs": jobs["n_jobs"]} if "n_jobs" in jobs else {}
     else:
         mtimes = [p.stat().st_mtime for p in paths]
         first, last = min(mtimes), max(mtimes)
@@ -254,6 +337,7 @@ def collect_provenance(paths, *, config, repo=None):
             "outputs_first_written_utc": _utc(first),
             "outputs_last_written_utc": _utc(last),
             "archive_created_utc": _utc(now),
+            "jobs": jobs,
         },
     }
 
@@ -444,9 +528,13 @@ def verify_archive(path):
         raise ArchiveError(f"{path}: no such archive or folder")
     problems = [damage] if damage else []
     if manifest is None:
-        problems.append(f"no {MANIFEST} found (read {len(found)} member(s))")
-        raise ArchiveError(f"{path}: " + "; ".join(problems))
-    expected = _parse_manifest(manifest, path)
+        problems.append(
+            f"no {MANIFEST} found after {len(found)} member(s): the archive is truncated "
+            "or damaged, or not a fowtwin archive"
+        )
+        expected = {}
+    else:
+        expected = _parse_manifest(manifest, path)
     for name, digest in expected.items():
         if name not in found:
             if not damage:
@@ -456,7 +544,7 @@ def verify_archive(path):
                 f"{name}: SHA-256 mismatch (manifest {digest[:16]}..., "
                 f"file {found[name][:16]}...): the file is corrupt or was changed"
             )
-    for name in sorted(set(found) - set(expected)):
+    for name in sorted(set(found) - set(expected)) if manifest is not None else []:
         problems.append(f"{name}: present but not listed in {MANIFEST}")
     if problems:
         raise ArchiveError(

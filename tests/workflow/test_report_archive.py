@@ -131,6 +131,9 @@ def test_archive_bundles_outputs_and_verify_names_a_corrupt_file(copied_run, tmp
     for p in [*results.glob("figures/*.png"), *results.glob("tables/*.csv")]:
         assert f"results/{p.relative_to(results)}" in names
     assert {"results/waves/spectra.nc", "results/sweeps/ramp_seed.nc"} <= names
+    # upstream datasets that rule all does not list, found through Snakemake's job records
+    assert any(re.fullmatch(r"results/ga/.+/gen\d{3}\.nc", n) for n in names)
+    assert "results/sweeps/ramp_seed/ramp_s~10_seed~11/waves/test_gradual.nc" in names
     assert {"config.yaml", "provenance.yaml", "MANIFEST.sha256"} <= names
     prov = yaml.safe_load(
         (tmp_path / archive.name[: -len(".tar.gz")] / "provenance.yaml").read_text()
