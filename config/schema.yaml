@@ -93,6 +93,25 @@ $defs:
           vectorised call; 'scatter' = per generation one ask job, one job per individual
           (for expensive engines, e.g. OpenFAST on SLURM) and one gather job (gens_per_step
           is then ignored); both give identical results
+      failure_penalty:
+        type: [number, "null"]
+        default: null
+        description: >
+          scatter mode: objective given to an individual whose engine run still fails after
+          evaluation_retries more attempts (its reason is recorded); null = the job fails
+      evaluation_retries:
+        type: integer
+        minimum: 0
+        default: 1
+        description: scatter mode, further attempts of a failed evaluation before the penalty [-]
+      max_failure_share:
+        type: number
+        minimum: 0
+        maximum: 1
+        default: 0.2
+        description: >
+          scatter mode, largest share of failed individuals in a generation; above it the GA
+          stops with an error listing the failures [-]
       population:
         type: integer
         minimum: 2

@@ -347,3 +347,98 @@ def test_scatter_tell_refuses_stale_individual(tmp_path):
             individuals=[inds[1], inds[1], inds[2]],
             output=tmp_path / "g.nc",
         )
+
+
+def _flaky_factory(fail_on, attempts):
+    """Evaluator factory whose engine fails for genes x > fail_on (counting attempts)."""
+    from fowtwin.errors import EngineError
+
+    def factory(inputs):
+        def evaluate(genes):
+            genes = np.atleast_2d(genes)
+            attempts.append(float(genes[0, 0]))
+            if genes[0, 0] > fail_on:
+                raise EngineError(
+                    "fake engine crashed", case_id="x", log_path="run.log"
+                )
+            return (genes**2).sum(1)
+
+        return evaluate
+
+    return factory
+
+
+def test_scatter_failed_individual_gets_penalty_and_reason(tmp_path):
+    spec = {"genes": {"x": [-5, 5]}, "population": 6, "generations": 1, "seed": 2}
+    ask = tmp_path / "ask.nc"
+    state = ga.run_ask_step(problem=spec, name="fl", generation=0, output=ask)
+    _, genes = ga.pending_genes(state)
+    attempts = []
+    factory = _flaky_factory(
+        fail_on=np.sort(genes[:, 0])[-2], attempts=attempts
+    )  # top one fails
+    inds = [tmp_path / f"i{i}.nc" for i in range(6)]
+    values = [
+        ga.run_individual_step(
+            ask_path=ask,
+            index=i,
+            evaluator=factory,
+            output=inds[i],
+            penalty=1e6,
+            retries=2,
+        )
+        for i in range(6)
+    ]
+    failed = [int(xr.load_dataset(p).attrs["ga_failed"]) for p in inds]
+    assert sum(failed) == 1 and values[failed.index(1)] == 1e6
+    assert (
+        "fake engine crashed"
+        in xr.load_dataset(inds[failed.index(1)]).attrs["ga_failure_reason"]
+    )
+    assert (
+        len(attempts) == 5 + 3
+    )  # five good evaluations, the bad one tried 1 + 2 times
+    out = ga.run_tell_step(
+        ask_path=ask, individuals=inds, output=tmp_path / "g.nc", max_failure_share=0.2
+    )
+    assert (
+        out.fitness.max() == 1e6 and np.sort(out.fitness)[0] < 25
+    )  # the rest is intact
+
+
+def test_scatter_too_many_failures_stop_the_ga(tmp_path):
+    from fowtwin.errors import EngineError
+
+    spec = {"genes": {"x": [-5, 5]}, "population": 6, "generations": 1, "seed": 2}
+    ask = tmp_path / "ask.nc"
+    ga.run_ask_step(problem=spec, name="fl", generation=0, output=ask)
+    factory = _flaky_factory(fail_on=-10, attempts=[])  # everything fails
+    inds = [tmp_path / f"i{i}.nc" for i in range(6)]
+    for i in range(6):
+        ga.run_individual_step(
+            ask_path=ask, index=i, evaluator=factory, output=inds[i], penalty=1e6
+        )
+    with pytest.raises(EngineError, match="6 of 6 evaluations failed"):
+        ga.run_tell_step(
+            ask_path=ask,
+            individuals=inds,
+            output=tmp_path / "g.nc",
+            max_failure_share=0.5,
+        )
+    assert not (tmp_path / "g.nc").exists()
+
+
+def test_scatter_failure_without_penalty_fails_the_job(tmp_path):
+    from fowtwin.errors import EngineError
+
+    spec = {"genes": {"x": [-5, 5]}, "population": 2, "generations": 1, "seed": 2}
+    ask = tmp_path / "ask.nc"
+    ga.run_ask_step(problem=spec, name="fl", generation=0, output=ask)
+    with pytest.raises(EngineError, match="fake engine crashed"):
+        ga.run_individual_step(
+            ask_path=ask,
+            index=0,
+            evaluator=_flaky_factory(-10, []),
+            output=tmp_path / "i0.nc",
+        )
+    assert not (tmp_path / "i0.nc").exists()

@@ -55,7 +55,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from fowtwin.ga import problem_settings
+from fowtwin.ga import failure_settings, problem_settings
 from fowtwin.io import read_dataset, write_dataset, write_table
 from fowtwin.waves import zero_upcrossing_waves
 
@@ -590,6 +590,7 @@ def ga_problem(
     return {
         "problem": problem_settings(bounds, ga_settings, generations=generations),
         "mode": dict(ga_settings).get("mode", "batch"),
+        "failure": failure_settings(ga_settings),
         "evaluator": "fowtwin.detection:ga_evaluator",
         "inputs": {"train": str(train_path)},
         "options": {

@@ -1085,10 +1085,16 @@ def run_individual_step(
     evaluator_inputs=None,
     evaluator_options=None,
     provenance=None,
+    penalty=None,
+    retries=0,
 ):
     """Scatter step 2: evaluate one child of a pending state (one job per individual).
 
-    A child that did not change keeps its parent's objective and is not evaluated.
+    A child that did not change keeps its parent's objective and is not evaluated. An
+    evaluation that raises :class:`~fowtwin.errors.EngineError` is tried ``retries`` more
+    times; if it still fails and ``penalty`` is set, the child gets the penalty objective and
+    the failure's message is recorded (``ga_failed`` = 1, ``ga_failure_reason``), so one
+    failed engine run does not stop the generation.
 
     Parameters
     ----------
@@ -1102,12 +1108,23 @@ def run_individual_step(
         ``gen{g}/ind{index:03d}.nc``.
     evaluator_inputs, evaluator_options : Mapping, optional
     provenance : Mapping, optional
+    penalty : float, optional
+        Objective of a child whose evaluation fails; ``None`` re-raises the error.
+    retries : int
+        Further attempts after a failed evaluation. [-]
 
     Returns
     -------
     float
         The objective.
+
+    Raises
+    ------
+    EngineError
+        If the evaluation fails on every attempt and no penalty is set.
     """
+    from fowtwin.errors import EngineError
+
     state = load_checkpoint(ask_path)
     if not state.pending:
         raise ValueError(
@@ -1116,6 +1133,7 @@ def run_individual_step(
     genes = state.offspring[index]
     value = state.offspring_fitness[index]
     evaluated = not np.isfinite(value)
+    failed, reason = 0, ""
     if evaluated:
         factory = (
             resolve_evaluator(evaluator) if isinstance(evaluator, str) else evaluator
@@ -1123,7 +1141,24 @@ def run_individual_step(
         evaluate = factory(
             dict(evaluator_inputs or {}), **dict(evaluator_options or {})
         )
-        value = _evaluate(state.problem, evaluate, genes[None, :])[0]
+        for attempt in range(int(retries) + 1):
+            try:
+                value = _evaluate(state.problem, evaluate, genes[None, :])[0]
+                break
+            except EngineError as err:
+                logger.warning(
+                    "%s gen %d individual %d: attempt %d of %d failed: %s",
+                    state.problem.name,
+                    state.generation + 1,
+                    index,
+                    attempt + 1,
+                    int(retries) + 1,
+                    err,
+                )
+                if attempt == int(retries):
+                    if penalty is None:
+                        raise
+                    value, failed, reason = float(penalty), 1, str(err)
     ds = xr.Dataset(
         {
             "ga_individual_genes": ("gene", genes),
@@ -1135,13 +1170,17 @@ def run_individual_step(
             "ga_generation": int(state.generation + 1),
             "ga_individual": int(index),
             "ga_evaluated": int(evaluated),
+            "ga_failed": int(failed),
+            "ga_failure_reason": reason,
         },
     )
     write_dataset(ds, output, provenance=provenance)
     return float(value)
 
 
-def run_tell_step(*, ask_path, individuals, output, provenance=None):
+def run_tell_step(
+    *, ask_path, individuals, output, provenance=None, max_failure_share=1.0
+):
     """Scatter step 3: gather the children's objectives and write the next checkpoint.
 
     Parameters
@@ -1153,6 +1192,9 @@ def run_tell_step(*, ask_path, individuals, output, provenance=None):
     output : path-like
         ``gen{g}.nc``.
     provenance : Mapping, optional
+    max_failure_share : float
+        Largest share of the evaluated children that may have failed (penalty objective);
+        above it the GA stops. [-]
 
     Returns
     -------
@@ -1162,7 +1204,12 @@ def run_tell_step(*, ask_path, individuals, output, provenance=None):
     ------
     ValueError
         If the individual files do not match the pending children (count, index or genes).
+    EngineError
+        If more than ``max_failure_share`` of the evaluated children failed (the message lists
+        them with their reasons).
     """
+    from fowtwin.errors import EngineError
+
     state = load_checkpoint(ask_path)
     idx, genes = pending_genes(state)
     if len(individuals) != state.problem.population:
@@ -1170,7 +1217,7 @@ def run_tell_step(*, ask_path, individuals, output, provenance=None):
             f"{len(individuals)} individual files for a population of "
             f"{state.problem.population}"
         )
-    values = []
+    values, failures = [], []
     for i, row in zip(idx, genes, strict=True):
         ind = read_dataset(individuals[i], required=["ga_individual_fitness"])
         if int(ind.attrs["ga_individual"]) != int(i) or not np.array_equal(
@@ -1181,6 +1228,23 @@ def run_tell_step(*, ask_path, individuals, output, provenance=None):
                 "rerun"
             )
         values.append(float(ind["ga_individual_fitness"]))
+        if int(ind.attrs.get("ga_failed", 0)):
+            failures.append(
+                f"individual {i}: {ind.attrs.get('ga_failure_reason', '?')}"
+            )
+    if len(idx) and len(failures) / len(idx) > max_failure_share:
+        raise EngineError(
+            f"{state.problem.name} generation {state.generation + 1}: {len(failures)} of "
+            f"{len(idx)} evaluations failed, more than max_failure_share = "
+            f"{max_failure_share:g}; the GA stops:\n  " + "\n  ".join(failures)
+        )
+    if failures:
+        logger.warning(
+            "%s generation %d: %d failed evaluation(s) got the penalty objective",
+            state.problem.name,
+            state.generation + 1,
+            len(failures),
+        )
     state = tell(state, np.array(values))
     save_checkpoint(state, output, provenance=provenance)
     return state
@@ -1308,6 +1372,7 @@ def run_step(
     inputs,
     options=None,
     provenance=None,
+    max_failure_share=1.0,
 ):
     """The workflow's checkpoint step in either mode (what ``scripts/ga_step.py`` calls).
 
@@ -1321,6 +1386,8 @@ def run_step(
         See :func:`run_checkpoint_step`.
     inputs : Mapping
         The rule's named inputs (:func:`step_inputs`).
+    max_failure_share : float
+        See :func:`run_tell_step` (scatter mode).
 
     Returns
     -------
@@ -1333,6 +1400,7 @@ def run_step(
             individuals=list(inputs["individuals"]),
             output=output,
             provenance=provenance,
+            max_failure_share=max_failure_share,
         )
     return run_checkpoint_step(
         problem=problem,
@@ -1363,6 +1431,42 @@ def _entry(problems, name):
         ) from None
 
 
+#: Keys of a config ``ga`` block that steer the workflow, not the GA itself: ``mode``
+#: (batch | scatter) and the failure handling of scatter mode (:func:`failure_settings`).
+WORKFLOW_SETTINGS = (
+    "mode",
+    "failure_penalty",
+    "max_failure_share",
+    "evaluation_retries",
+)
+
+
+def failure_settings(settings: Mapping):
+    """How a scatter-mode GA treats individuals whose engine run fails.
+
+    Parameters
+    ----------
+    settings : Mapping
+        A config ``ga`` block: ``failure_penalty`` (objective given to an individual whose
+        evaluation still raises :class:`~fowtwin.errors.EngineError` after
+        ``evaluation_retries`` more attempts; ``None`` = the job fails instead),
+        ``max_failure_share`` (a generation with a larger share of failed individuals stops
+        the GA with an error).
+
+    Returns
+    -------
+    dict
+        ``penalty``, ``retries`` for :func:`run_individual_step`, ``max_share`` for
+        :func:`run_tell_step`.
+    """
+    s = dict(settings)
+    return {
+        "penalty": s.get("failure_penalty"),
+        "retries": int(s.get("evaluation_retries", 0) or 0),
+        "max_share": float(s.get("max_failure_share", 0.2)),
+    }
+
+
 def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
     """Merge gene bounds, shared GA settings and a generation count into one mapping.
 
@@ -1372,7 +1476,7 @@ def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
         {name: [low, high]}.
     settings : Mapping
         GA settings (population, seed, operators, ...), e.g. a config ``ga`` block
-        (its workflow-level ``mode`` is dropped).
+        (its workflow-level keys :data:`WORKFLOW_SETTINGS` are dropped).
     generations : int
 
     Returns
@@ -1380,7 +1484,11 @@ def problem_settings(genes: Mapping, settings: Mapping, *, generations: int):
     dict
         Input of :meth:`Problem.from_mapping`.
     """
-    out = {k: v for k, v in dict(settings).items() if v is not None and k != "mode"}
+    out = {
+        k: v
+        for k, v in dict(settings).items()
+        if v is not None and k not in WORKFLOW_SETTINGS
+    }
     out["genes"] = {
         k: dict(v) if isinstance(v, Mapping) else list(v)
         for k, v in dict(genes).items()

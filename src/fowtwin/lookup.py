@@ -306,7 +306,7 @@ def ga_problem(
         ``problem``, ``evaluator`` (``"fowtwin.lookup:ga_evaluator"``), ``inputs`` and
         ``options``, as :func:`fowtwin.detection.ga_problem`.
     """
-    from fowtwin.ga import problem_settings
+    from fowtwin.ga import failure_settings, problem_settings
 
     genes = {
         "zeta": {
@@ -317,6 +317,8 @@ def ga_problem(
     }
     return {
         "problem": problem_settings(genes, ga_settings, generations=generations),
+        "mode": dict(ga_settings).get("mode", "batch"),
+        "failure": failure_settings(ga_settings),
         "evaluator": "fowtwin.lookup:ga_evaluator",
         "inputs": {"train": str(train_path), "model": str(model_path)},
         "options": {

@@ -54,6 +54,9 @@ rule ga_step:
         options=lambda w: GA_PROBLEMS[w.problem]["options"],
         generation=lambda w: int(w.g),
         provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
+        max_failure_share=lambda w: GA_PROBLEMS[w.problem]
+        .get("failure", {})
+        .get("max_share", 1.0),
     script:
         "../../scripts/ga_step.py"
 
@@ -93,6 +96,8 @@ rule ga_evaluate_individual:
         evaluator=lambda w: GA_PROBLEMS[w.problem]["evaluator"],
         evaluator_options=lambda w: GA_PROBLEMS[w.problem]["options"],
         provenance=lambda w: GA_PROBLEMS[w.problem]["provenance"],
+        penalty=lambda w: GA_PROBLEMS[w.problem].get("failure", {}).get("penalty"),
+        retries=lambda w: GA_PROBLEMS[w.problem].get("failure", {}).get("retries", 0),
     script:
         "../../scripts/ga_individual.py"
 
