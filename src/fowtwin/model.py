@@ -527,7 +527,7 @@ def static_equilibrium(
         jac = c_hst + c_grav + mooring_stiffness(ms, q)
         step = np.linalg.solve(jac[np.ix_(free, free)], r[free])
         q[free] += step
-        if np.all(np.abs(step) < [1e-9, 1e-9, 1e-11][: len(free)]):
+        if np.all(np.abs(step) < np.array([1e-9, 1e-9, 1e-11])[free]):
             break
     if np.max((np.abs(residual(q)) / np.array([1e4, 1e5, 1e6]))[free]) > 1.0:
         raise DeckError(f"static equilibrium did not converge (pose {q})")

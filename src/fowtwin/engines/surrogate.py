@@ -419,6 +419,8 @@ def _base_impedance(m, w):
 def _hull_impedance(m, w, stiffness, damping, b_drag, locked=False):
     """Condensed hull impedance Z (P, nw, 3, 3) and TMD factors r = u / (v q) (P, nw, 3).
 
+    The TMD rows are eliminated: ``u_i = r_i v_i.q`` with ``r_i = w^2 m_i / (K_i - w^2 m_i
+    + i w C_i)`` and ``v_i = (0, 1, -x_i)``, which adds ``-w^2 m_i r_i v_i v_i^T`` to Z.
     ``locked``: TMDs rigidly fixed to the hull (their mass is in the hull mass), r = 0.
     """
     w2 = w**2
@@ -432,43 +434,71 @@ def _hull_impedance(m, w, stiffness, damping, b_drag, locked=False):
         - w2[None, :, None] * m.m_tmd
         + 1j * w[None, :, None] * damping[:, None, :]
     )
-    r = w2[None, :, None] * m.m_tmd / zt  # u_i = r_i v_i.q
-    vv = np.einsum("id,ie->ide", m.v_tmd, m.v_tmd)
-    z -= np.einsum("pwi,i,ide->pwde", r * w2[None, :, None], m.m_tmd, vv)
+    r = w2[None, :, None] * m.m_tmd / zt
+    g = r * (w2[:, None] * m.m_tmd)[None]
+    x = m.x_tmd
+    z[..., 1, 1] -= g.sum(-1)
+    z[..., 1, 2] += g @ x
+    z[..., 2, 1] += g @ x
+    z[..., 2, 2] -= g @ (x**2)
     return z, r
+
+
+def _solve3(z, f):
+    """Solve batched 3x3 systems ``z q = f`` by cofactors; z (..., 3, 3), f (..., 3)."""
+    a, b, c = z[..., 0, 0], z[..., 0, 1], z[..., 0, 2]
+    d, e, h = z[..., 1, 0], z[..., 1, 1], z[..., 1, 2]
+    g, k, i = z[..., 2, 0], z[..., 2, 1], z[..., 2, 2]
+    c00, c01, c02 = e * i - h * k, h * g - d * i, d * k - e * g
+    det = a * c00 + b * c01 + c * c02
+    f0, f1, f2 = f[..., 0], f[..., 1], f[..., 2]
+    q0 = c00 * f0 + (c * k - b * i) * f1 + (b * h - c * e) * f2
+    q1 = c01 * f0 + (a * i - c * g) * f1 + (c * d - a * h) * f2
+    q2 = c02 * f0 + (b * g - a * k) * f1 + (a * e - b * d) * f2
+    return np.stack([q0, q1, q2], axis=-1) / det[..., None]
 
 
 def _solve_fd(m, w, spec, stiffness, damping, b_drag, locked=False):
     z, r = _hull_impedance(m, w, stiffness, damping, b_drag, locked)
-    q = np.linalg.solve(z, np.broadcast_to(spec, z.shape[:2] + (3,))[..., None])[..., 0]
-    u = r * np.einsum("id,pwd->pwi", m.v_tmd, q)
+    q = _solve3(z, np.broadcast_to(spec, z.shape[:2] + (3,)))
+    u = r * (q[..., 1, None] - q[..., 2, None] * m.x_tmd)
     return q, u
 
 
 def _linearise_drag(
-    m, w, spec, n, stiffness, damping, *, locked=False, n_iter=40, rtol=1e-4
+    m, w, spec, n, stiffness, damping, *, locked=False, n_iter=30, rtol=1e-4
 ):
-    """Stochastic linearisation of AddBQuad for each parameter set: B_eq (P, 3, 3)."""
+    """Stochastic linearisation of AddBQuad for each parameter set: B_eq (P, 3, 3).
+
+    Fixed-point iteration on the velocity standard deviations ``sigma_v`` from zero drag
+    (the map is a contraction here: typically 5-8 iterations to ``rtol``); a component whose
+    correction grows is relaxed (geometric mean). Each set stops at its own convergence, so
+    its result does not depend on the other sets of the batch.
+    """
     p = stiffness.shape[0]
     if not np.any(m.bquad):
         return np.zeros((p, 3, 3)), np.zeros((p, 3))
-    sel = w > 0
-    w, spec = w[sel], spec[sel]
-    sigma = np.full((p, 3), np.nan)
-    b_eq = np.zeros((p, 3, 3))
     coef = np.sqrt(8.0 / np.pi)
-    for _ in range(n_iter):
-        q, _u = _solve_fd(m, w, spec, stiffness, damping, b_eq, locked)
-        s_new = (
-            np.sqrt(2.0 * np.sum(np.abs(1j * w[None, :, None] * q) ** 2, axis=1)) / n
-        )
-        s = s_new if np.isnan(sigma).all() else np.sqrt(sigma * s_new)
-        done = np.all(np.abs(s - sigma) <= rtol * np.maximum(s, 1e-12))
-        sigma = s
-        b_eq = coef * m.bquad[None, :, :] * sigma[:, None, :]
-        if done:
+    z_base, _r = _hull_impedance(m, w, stiffness, damping, np.zeros((p, 3, 3)), locked)
+    f = np.broadcast_to(spec, z_base.shape[:2] + (3,))
+    iw = 1j * w[None, :, None, None]
+    sigma = np.zeros((p, 3))
+    step = np.full((p, 3), np.inf)
+    active = np.arange(p)
+    for it in range(n_iter):
+        b_eq = coef * m.bquad[None, :, :] * sigma[active, None, :]
+        q = _solve3(z_base[active] + iw * b_eq[:, None, :, :], f[active])
+        s_new = np.sqrt(2.0 * np.sum(np.abs(w[None, :, None] * q) ** 2, axis=1)) / n
+        new_step = s_new - sigma[active]
+        grow = np.abs(new_step) > np.abs(step[active])
+        upd = np.where(grow & (it > 0), np.sqrt(sigma[active] * s_new), s_new)
+        done = np.all(np.abs(new_step) <= rtol * np.maximum(s_new, 1e-12), axis=1)
+        sigma[active] = upd
+        step[active] = new_step
+        active = active[~done]
+        if active.size == 0:
             break
-    return b_eq, sigma
+    return coef * m.bquad[None, :, :] * sigma[:, None, :], sigma
 
 
 def rao(omega, stiffness, damping, *, model, drag_damping=None, locked=False):
@@ -916,9 +946,11 @@ def _record(elevation, dt, duration=None):
 def _drag(m, eta, dt_e, dt, so, k, c, locked=False):
     spec = _spectrum_cached(m, eta, dt_e, dt, so)
     w = 2 * np.pi * np.fft.rfftfreq(eta.size, dt_e)
-    band = np.flatnonzero(w <= m.excitation[0][-1] + 1e-9)
+    power = np.abs(spec) ** 2
+    keep = (power > 1e-14 * power.max(axis=0)).any(axis=1)
+    band = np.flatnonzero(keep & (w <= m.excitation[0][-1] + 1e-9))
     b_eq, _sig = _linearise_drag(m, w[band], spec[band], eta.size, k, c, locked=locked)
-    return b_eq, w[band], spec[band]
+    return b_eq, w[band], spec[band], band
 
 
 def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
@@ -1072,7 +1104,7 @@ def simulate_constant(
     n_f = _fine_n(n, dt_e, dt)
     if not locked:
         _check_dt(float(np.sqrt(k / m.m_tmd).max()), dt, "batch")
-    b_eq, wb, sb = _drag(m, eta, dt_e, dt, so, k, c, locked)
+    b_eq, wb, sb, band = _drag(m, eta, dt_e, dt, so, k, c, locked)
     p = k.shape[0]
     rows, mirror = _row_plan(m, names)
     time = np.arange(n_steps) * dt
@@ -1099,9 +1131,8 @@ def simulate_constant(
     else:
         q, u = _solve_fd(m, wb, sb, k, c, b_eq, locked)
         s_, sx, j_ = m.tower
-        nb = wb.size
         full = np.zeros((p, n_f // 2 + 1), complex)
-        y = np.empty((p, n_steps, len(rows)))
+        y = np.empty((len(rows), p, n_steps))
         for r, name in enumerate(rows):
             if name == "twr":
                 x = (wb**2)[None, :] * (
@@ -1113,13 +1144,13 @@ def simulate_constant(
                 x = u[..., int(name[1])]
             else:
                 x = q[..., int(name[1])]
-            full[:, :nb] = x
-            y[..., r] = np.fft.irfft(full, n=n_f, axis=1)[:, :n_steps] * (n_f / n)
+            full[:, band] = x
+            y[r] = np.fft.irfft(full, n=n_f, axis=1)[:, :n_steps]
+            y[r] *= n_f / n
+        y = np.moveaxis(y, 0, -1)
     eta_t = np.broadcast_to(np.interp(time, t_e, eta), (p, n_steps))
     data = _assemble(m, rows, y, names, mirror, k[:, None, :], c[:, None, :], eta_t)
-    data = {
-        name: (("case", "time"), np.ascontiguousarray(v)) for name, v in data.items()
-    }
+    data = {name: (("case", "time"), v) for name, v in data.items()}
     ds = xr.Dataset(
         data,
         coords={
