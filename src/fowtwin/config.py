@@ -324,6 +324,34 @@ def _check_characterization(config):
 CHECKS.append(_check_characterization)
 
 
+def _check_deck_dir(config):
+    """engine.deck_dir must be a readable folder holding one .fst (fowtwin.deck)."""
+    from fowtwin.deck import base_deck_dir
+    from fowtwin.errors import DeckError
+
+    deck_dir = config.get("engine", {}).get("deck_dir")
+    if deck_dir is None:
+        return
+    try:
+        folder = base_deck_dir(deck_dir)
+    except DeckError as err:
+        yield (
+            f"config key 'engine.deck_dir': bad value {deck_dir!r}: {err}; allowed: a "
+            "readable OpenFAST deck folder with exactly one .fst file, or null (rosco's deck)"
+        )
+        return
+    import os
+
+    if not os.access(folder, os.R_OK | os.X_OK):
+        yield (
+            f"config key 'engine.deck_dir': bad value {deck_dir!r}: the folder cannot be "
+            "read; allowed: a readable OpenFAST deck folder, or null (rosco's deck)"
+        )
+
+
+CHECKS.append(_check_deck_dir)
+
+
 def validate_config(config, schema_path=None):
     """Validate a config in place against the schema and the cross-field checks.
 
