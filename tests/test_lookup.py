@@ -68,3 +68,54 @@ def test_interpolate_damping_linear_and_held():
     assert lookup.interpolate_damping(10.0, tab) == pytest.approx((c["A"] + c["B"]) / 2)
     assert lookup.interpolate_damping(5.0, tab) == pytest.approx(c["B"])
     assert lookup.interpolate_damping(20.0, tab) == pytest.approx(c["C"])
+
+
+def test_evaluator_runs_other_engines_case_by_case(train, tmp_path, monkeypatch):
+    # an engine without a batch path gets one constant-schedule Case per individual
+    import sys
+    import types
+
+    import xarray as xr
+
+    from fowtwin import engines
+    from fowtwin.io import write_dataset
+
+    seen = []
+
+    def simulate_batch(cases, **options):
+        out = []
+        for case in cases:
+            seen.append((case, options))
+            c = float(case.schedule["damping"].values[0, 0])
+            t = case.elevation["time"].values
+            pitch = case.elevation.values / (1.0 + c / 1e5)  # more damping, less pitch
+            out.append(xr.Dataset({"PtfmPitch": ("time", pitch)}, coords={"time": t}))
+        return out
+
+    fake = types.ModuleType("fake_engine")
+    fake.simulate_batch = simulate_batch
+    monkeypatch.setitem(sys.modules, "fake_engine", fake)
+    monkeypatch.setitem(engines.ENGINES, "fake", "fake_engine")
+    path = tmp_path / "train.nc"
+    write_dataset(train, path)
+    entry = lookup.ga_problem(
+        "SS3",
+        path,
+        tmp_path / "none.nc",
+        ga_settings={"population": 4},
+        generations=2,
+        n_waves=20,
+        ramp_s=60,
+        mass=686000.0,
+        dt=0.1,
+        engine="fake",
+        engine_options={"timeout_s": 5},
+    )
+    assert entry["mode"] == "scatter" and "model" not in entry["inputs"]
+    evaluate = lookup.ga_evaluator(entry["inputs"], **entry["options"])
+    fit = evaluate(np.array([[0.0], [0.5], [1.0]]))
+    assert len(seen) == 3 and all(o == {"timeout_s": 5} for _, o in seen)
+    assert all(
+        c.fidelity == "simplified" and c.schedule.sizes["time"] == 1 for c, _ in seen
+    )
+    assert fit[0] > fit[1] > fit[2] > 0

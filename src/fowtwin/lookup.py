@@ -224,6 +224,7 @@ def ga_evaluator(
     fidelity="simplified",
     weights=None,
     engine="surrogate",
+    engine_options=None,
 ):
     """Evaluator factory of the lookup GA (``"fowtwin.lookup:ga_evaluator"``).
 
@@ -233,7 +234,7 @@ def ga_evaluator(
         ``train`` (the block's wave train) and, for the surrogate, ``model``
         (``results/model/surrogate.nc``).
     sea_state : str
-        Block name (for messages).
+        Block name (case names).
     n_waves, ramp_s
         x_w and T_ramp of :func:`select_wave_region`.
     mass : float
@@ -244,9 +245,12 @@ def ga_evaluator(
         Model fidelity (the study uses its simplified model for the lookup).
     weights : Mapping, optional
         Channel weights of the fitness (default PtfmPitch only).
-    engine : {"surrogate"}
-        Engine of the evaluation (OpenFAST populations run one job per individual through the
-        workflow's fan-out instead).
+    engine : {"surrogate", "openfast"}
+        The surrogate evaluates a whole population in one frequency-domain batch call; any
+        other engine runs one case per individual through its ``simulate_batch`` (the
+        workflow then runs the GA in scatter mode, one job per individual).
+    engine_options : Mapping, optional
+        Keyword options of the engine's ``simulate_batch`` (not used by the surrogate).
 
     Returns
     -------
@@ -259,19 +263,35 @@ def ga_evaluator(
     region = select_wave_region(eta, t, n_waves=n_waves, ramp_s=ramp_s)
     te = block_period(eta, t)
     elevation = region_elevation(train, region)
-    if engine != "surrogate":
-        raise ValueError(
-            f"the batch lookup evaluator runs the surrogate, not {engine!r}"
-        )
-    from fowtwin.engines.surrogate import load_model, simulate_constant
-
-    model = load_model(inputs["model"])
     channels = sorted(set(weights or {"PtfmPitch": 1.0}))
+    if engine == "surrogate":
+        from fowtwin.engines.surrogate import load_model, simulate_constant
 
-    def simulate(elev, k, c):
-        return simulate_constant(
-            elev, k, c, model=model, dt=dt, fidelity=fidelity, channels=channels
-        )
+        model = load_model(inputs["model"])
+
+        def simulate(elev, k, c):
+            return simulate_constant(
+                elev, k, c, model=model, dt=dt, fidelity=fidelity, channels=channels
+            )
+    else:
+        from fowtwin.engines import Case, constant_schedule, get_engine
+
+        batch = get_engine(engine).simulate_batch
+        options = dict(engine_options or {})
+
+        def simulate(elev, k, c):
+            cases = [
+                Case(
+                    elevation=elev,
+                    schedule=constant_schedule(k[i], c[i]),
+                    fidelity=fidelity,
+                    dt=dt,
+                    name=f"lookup_{sea_state}",
+                )
+                for i in range(len(k))
+            ]
+            runs = batch(cases, **options)
+            return xr.concat([r[channels] for r in runs], dim="case")
 
     return PitchObjective(
         elevation,
@@ -297,14 +317,20 @@ def ga_problem(
     fidelity="simplified",
     weights=None,
     zeta_bounds=(0.0, 1.0),
+    engine="surrogate",
+    engine_options=None,
 ):
     """A GA problem entry (for the workflow's ``GA_PROBLEMS``) finding ζ of one block.
+
+    With an engine other than the surrogate the GA runs in scatter mode (one workflow job per
+    individual, so a cluster runs a whole population at once) whatever ``ga_settings["mode"]``
+    says, and the surrogate's model file is not an input.
 
     Returns
     -------
     dict
-        ``problem``, ``evaluator`` (``"fowtwin.lookup:ga_evaluator"``), ``inputs`` and
-        ``options``, as :func:`fowtwin.detection.ga_problem`.
+        ``problem``, ``mode``, ``failure``, ``evaluator`` (``"fowtwin.lookup:ga_evaluator"``),
+        ``inputs`` and ``options``, as :func:`fowtwin.detection.ga_problem`.
     """
     from fowtwin.ga import failure_settings, problem_settings
 
@@ -315,12 +341,16 @@ def ga_problem(
             "units": "1",
         }
     }
+    surrogate = engine == "surrogate"
+    inputs = {"train": str(train_path)}
+    if surrogate:
+        inputs["model"] = str(model_path)
     return {
         "problem": problem_settings(genes, ga_settings, generations=generations),
-        "mode": dict(ga_settings).get("mode", "batch"),
+        "mode": dict(ga_settings).get("mode", "batch") if surrogate else "scatter",
         "failure": failure_settings(ga_settings),
         "evaluator": "fowtwin.lookup:ga_evaluator",
-        "inputs": {"train": str(train_path), "model": str(model_path)},
+        "inputs": inputs,
         "options": {
             "sea_state": sea_state,
             "n_waves": int(n_waves),
@@ -329,6 +359,8 @@ def ga_problem(
             "dt": float(dt),
             "fidelity": fidelity,
             "weights": dict(weights) if weights else None,
+            "engine": engine,
+            "engine_options": dict(engine_options or {}),
         },
     }
 

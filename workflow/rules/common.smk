@@ -1,5 +1,6 @@
 # Workflow plumbing only: wildcard constraints, provenance and target helpers.
 # Physics and file parsing live in the fowtwin package.
+from fowtwin.engines import resolve_engine
 from fowtwin.io import provenance as _provenance
 
 
@@ -37,3 +38,21 @@ def reference_trains():
         for ss in config["sea_states"]
         for seed in config["waves"]["seeds"]
     }
+
+
+# The engine every simulation runs on (engine: auto resolved once, with a logged warning when
+# it falls back to the surrogate) and the keyword options its simulate() takes.
+RUN_ENGINE = resolve_engine(
+    config["engine"]["name"], config["engine"]["openfast"]["executable"]
+)
+RUN_OPTIONS = {
+    # engine.surrogate holds model-building settings (engine stage); simulate takes model=
+    "surrogate": {},
+    "openfast": {
+        **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
+        "work_dir": "results/runs/openfast",
+        "deck_dir": config["engine"]["deck_dir"],
+        "tmd_mass": config["tmd"]["mass"],
+        "stc_files": config["tmd"].get("stc_files"),
+    },
+}[RUN_ENGINE]

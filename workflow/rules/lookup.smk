@@ -23,6 +23,8 @@ GA_PROBLEMS.update(
                 fidelity=config["lookup"]["fidelity"],
                 weights=config["lookup"]["weights"],
                 zeta_bounds=config["lookup"]["zeta_bounds"],
+                engine=RUN_ENGINE,
+                engine_options=RUN_OPTIONS,
             ),
             "provenance": prov("lookup", "engine", "tmd", "waves", "sea_states"),
         }

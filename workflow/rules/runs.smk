@@ -2,22 +2,7 @@
 # of the config. A later stage requests a simulation by writing results/cases/{case}.nc
 # (fowtwin.engines.case_to_dataset) and depending on results/runs/{case}.nc. OpenFAST case
 # folders live under results/runs/openfast/{case_id}/ (finished ones are reused).
-from fowtwin.engines import resolve_engine
-
-RUN_ENGINE = resolve_engine(
-    config["engine"]["name"], config["engine"]["openfast"]["executable"]
-)
-RUN_OPTIONS = {
-    # engine.surrogate holds model-building settings (engine stage); simulate takes model=
-    "surrogate": {},
-    "openfast": {
-        **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
-        "work_dir": "results/runs/openfast",
-        "deck_dir": config["engine"]["deck_dir"],
-        "tmd_mass": config["tmd"]["mass"],
-        "stc_files": config["tmd"].get("stc_files"),
-    },
-}[RUN_ENGINE]
+# RUN_ENGINE and RUN_OPTIONS (the resolved engine and its options) are set in common.smk.
 
 
 rule simulate_case:
