@@ -46,6 +46,9 @@ engine:
     radiation_tmax: 60       # length of the sampled radiation IRF [s]
     heave_states: 8          # radiation-memory states of heave [-]
     surge_pitch_states: 20   # radiation-memory states of the coupled surge-pitch block [-]
+    mooring_dynamics: moordyn    # line inertia + damping from MoorDyn forced motion | none
+    mooring_amplitudes: [2.0, 1.0, 1.5]  # identification amplitudes: surge m, heave m, pitch deg
+    mooring_cycles: 2        # analysed cycles per identification run [-]
   openfast:                  # OpenFAST engine (used when name is openfast, or auto finds one)
     executable: null         # path or command; null = $FOWTWIN_OPENFAST, else `openfast` on PATH
     timeout_s: 7200          # wall-clock limit of one run [s]; the run is killed after it

@@ -341,6 +341,25 @@ properties:
             maximum: 60
             default: 20
             description: states of the coupled surge-pitch radiation-memory fit [-], 2 to 60
+          mooring_dynamics:
+            enum: [moordyn, none]
+            default: moordyn
+            description: >
+              mooring-line inertia and damping: identified from forced fairlead motion of the
+              deck's MoorDyn file with the moordyn package ('moordyn'), or none (quasi-static)
+          mooring_amplitudes:
+            type: array
+            minItems: 3
+            maxItems: 3
+            items: {type: number, exclusiveMinimum: 0}
+            default: [2.0, 1.0, 1.5]
+            description: forcing amplitudes of the MoorDyn identification, surge [m], heave [m], pitch [deg]; > 0
+          mooring_cycles:
+            type: integer
+            minimum: 1
+            maximum: 20
+            default: 2
+            description: analysed cycles per MoorDyn identification run [-], 1 to 20
       openfast:
         type: object
         additionalProperties: false

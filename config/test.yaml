@@ -43,3 +43,5 @@ characterization:
   offset: {max_m: 10.0, n: 5}
   free_decay: {heave_m: 2.0, pitch_deg: 3.0, duration_s: 200, dt: 0.05}
   tmd_sid: {periods_s: [8, 20], duration_s: 600, repeats: 2, dt: 0.1}
+engine:
+  surrogate: {mooring_cycles: 1}

@@ -176,3 +176,19 @@ def test_missing_stc_file_is_a_clear_error(tmp_path):
 
 def test_model_hash_is_stable(ds):
     assert fm.model_hash(ds) == ds.attrs["model_hash"]
+
+
+#: OpenFAST v5.0.0 free-decay periods of the base deck with full MoorDyn, TMDs absent (=
+#: locked, option A) [s] (notes/surrogate-design.md §5, an independent simulation).
+OPENFAST_MOORDYN_PERIODS = {"heave": 20.63, "pitch": 28.51}
+
+
+def test_moordyn_line_dynamics_reproduce_openfast_periods(ds):
+    assert ds.attrs["build_mooring_dynamics"] == "moordyn"
+    for dof, ref in OPENFAST_MOORDYN_PERIODS.items():
+        got = float(ds.natural_period_locked.sel(dof=dof))
+        assert got == pytest.approx(ref, rel=0.005), dof
+        assert got > float(ds.natural_period_quasistatic.sel(dof=dof))
+    m_add, b_add = ds.mooring_added_mass.values, ds.mooring_damping.values
+    assert np.all(np.diag(m_add) > 0) and np.all(np.diag(b_add) > 0)
+    assert np.all(ds.mooring_fit_residual.values < 0.25)

@@ -745,9 +745,9 @@ def build_model(
     radiation_tmax=60.0,
     heave_states=8,
     surge_pitch_states=20,
-    mooring_added_mass=None,
-    mooring_damping=None,
-    mooring_dynamics_source="none",
+    mooring_dynamics="moordyn",
+    mooring_amplitudes=(2.0, 1.0, 1.5),
+    mooring_cycles=2,
 ):
     """Build the surrogate model dataset from an OpenFAST deck.
 
@@ -764,11 +764,14 @@ def build_model(
         Sampling of the radiation impulse response for the ERA fit [s].
     heave_states, surge_pitch_states : int
         States of the heave and surge-pitch radiation blocks.
-    mooring_added_mass, mooring_damping : array (3, 3), optional
-        Mooring-line inertia and damping added to the hull (dynamic-mooring effect) [SI];
-        zero when not given.
-    mooring_dynamics_source : str
-        Where the two matrices come from (stored as an attribute).
+    mooring_dynamics : {"moordyn", "none"}
+        Mooring-line inertia and damping (the dynamic-mooring effect): identified from
+        forced harmonic fairlead motion of the deck's MoorDyn file at the quasi-static
+        natural periods (:func:`identify_mooring_dynamics`), or none (quasi-static mooring).
+    mooring_amplitudes : (float, float, float)
+        Forcing amplitudes of the identification: surge [m], heave [m], pitch [deg].
+    mooring_cycles : int
+        Analysed cycles per identification run.
 
     Returns
     -------
@@ -901,12 +904,35 @@ def build_model(
     twr_sx = float((ma * xa).sum())
     twr_j = float((ma * ((za - h_b) * za + xa**2)).sum())
 
-    m_add = (
-        np.zeros((3, 3))
-        if mooring_added_mass is None
-        else np.asarray(mooring_added_mass)
-    )
-    b_add = np.zeros((3, 3)) if mooring_damping is None else np.asarray(mooring_damping)
+    periods_qs = natural_periods(m_rb, k_hull, w1["omega"], a_w)
+    if mooring_dynamics == "moordyn":
+        amps = np.array(mooring_amplitudes, float) * np.array([1.0, 1.0, np.pi / 180])
+        forcing = np.array([periods_qs[2], periods_qs[1], periods_qs[2]])
+        logger.info(
+            "identifying mooring-line dynamics with MoorDyn (periods %s s)", forcing
+        )
+        ident = identify_mooring_dynamics(
+            deck["moordyn_file"],
+            q0=q0,
+            k_static=k_moor,
+            periods=forcing,
+            amplitudes=amps,
+            cycles=mooring_cycles,
+        )
+        m_add, b_add, m_resid = ident["added_mass"], ident["damping"], ident["residual"]
+        source = (
+            f"MoorDyn forced fairlead motion: surge and pitch at {forcing[0]:.2f} s, heave "
+            f"at {forcing[1]:.2f} s, amplitudes {tuple(mooring_amplitudes)} (m, m, deg), "
+            f"{mooring_cycles} cycles"
+        )
+    elif mooring_dynamics == "none":
+        m_add, b_add, m_resid = np.zeros((3, 3)), np.zeros((3, 3)), np.zeros(3)
+        forcing = np.zeros(3)
+        source = "none (quasi-static mooring)"
+    else:
+        raise ValueError(
+            f"mooring_dynamics must be 'moordyn' or 'none', got {mooring_dynamics!r}"
+        )
     periods_locked = natural_periods(m_rb + m_add, k_hull, w1["omega"], a_w)
 
     nr = a_r.shape[0]
@@ -1001,6 +1027,24 @@ def build_model(
                 "line",
                 tension0,
                 {"units": "N", "long_name": "fairlead tension at rest"},
+            ),
+            "natural_period_quasistatic": (
+                "dof",
+                periods_qs,
+                {
+                    "units": "s",
+                    "long_name": "natural period, TMDs locked, no line dynamics",
+                },
+            ),
+            "mooring_fit_residual": (
+                "dof",
+                m_resid,
+                {"units": "1", "long_name": "rms residual of the MoorDyn harmonic fit"},
+            ),
+            "mooring_forcing_period": (
+                "dof",
+                forcing,
+                {"units": "s", "long_name": "period of the MoorDyn forced-motion run"},
             ),
             "natural_period_locked": (
                 "dof",
@@ -1141,7 +1185,9 @@ def build_model(
                 f"ERA of the WAMIT IRF, dt {radiation_dt} s over {radiation_tmax} s, "
                 f"heave {heave_states} + surge-pitch {surge_pitch_states} states"
             ),
-            "mooring_dynamics_source": str(mooring_dynamics_source),
+            "mooring_dynamics_source": source,
+            "build_mooring_dynamics": str(mooring_dynamics),
+            "build_mooring_cycles": int(mooring_cycles),
             "build_radiation_dt": float(radiation_dt),
             "build_radiation_tmax": float(radiation_tmax),
             "build_heave_states": int(heave_states),
@@ -1151,3 +1197,142 @@ def build_model(
     )
     ds.attrs["model_hash"] = model_hash(ds)
     return ds
+
+
+# --------------------------------------------------------------------------------------
+# mooring-line dynamics identified with MoorDyn (forced fairlead motion)
+# --------------------------------------------------------------------------------------
+def _vessel_points(moordyn_file):
+    """Body-fixed positions of the ``Vessel`` points of a MoorDyn file, in file order."""
+    pts, in_points = [], False
+    for line in (
+        Path(moordyn_file).read_text(encoding="utf-8", errors="replace").splitlines()
+    ):
+        up = line.strip().upper()
+        if up.startswith("---"):
+            in_points = "POINT" in up or "CONNECTION" in up or "NODE" in up
+            continue
+        parts = line.split()
+        if in_points and len(parts) >= 5 and parts[1].lower() in ("vessel", "coupled"):
+            pts.append([float(parts[2]), float(parts[3]), float(parts[4])])
+    if not pts:
+        raise DeckError(f"{moordyn_file}: no Vessel points")
+    return np.array(pts)
+
+
+def identify_mooring_dynamics(
+    moordyn_file, *, q0, k_static, periods, amplitudes, cycles=3, dt=0.05
+):
+    """Mooring-line inertia and damping from forced harmonic fairlead motion in MoorDyn.
+
+    For each hull DOF j the fairleads follow ``q = q0 + e_j A_j sin(w_j t)`` (one ramped cycle,
+    then ``cycles`` analysed cycles) and the hull force of the lines is fitted by
+    ``F = F0 + a sin + b cos``. With ``F = -(K q + B q' + M q'')`` per unit motion:
+    ``M_ij = (K_ij + a_i / A_j) / w_j^2`` (``K`` = the quasi-static MoorPy stiffness, so M
+    also absorbs any MoorDyn-MoorPy stiffness difference) and ``B_ij = -b_i / (w_j A_j)``.
+
+    Parameters
+    ----------
+    moordyn_file : path-like
+        The deck's MoorDyn input (run by the ``moordyn`` package in a temporary folder).
+    q0 : array (3,)
+        Mean hull pose (surge [m], heave [m], pitch [rad]).
+    k_static : array (3, 3)
+        Quasi-static mooring stiffness at q0 [SI].
+    periods, amplitudes : array (3,)
+        Forcing period [s] and amplitude [m, m, rad] per DOF.
+    cycles : int
+        Analysed cycles per run.
+    dt : float
+        Coupling step [s] (MoorDyn sub-steps with its own dtM).
+
+    Returns
+    -------
+    dict
+        ``added_mass`` and ``damping`` (3, 3, symmetrised) [SI], ``residual`` (3,) (rms of the
+        fit residual over the force amplitude of the forced DOF) [-].
+    """
+    import shutil
+    import tempfile
+
+    import moordyn
+
+    fair = _vessel_points(moordyn_file)
+    added = np.zeros((3, 3))
+    damp = np.zeros((3, 3))
+    resid = np.zeros(3)
+    with tempfile.TemporaryDirectory(prefix="fowtwin-moordyn-") as tmp:
+        inp = Path(tmp) / "mooring.dat"
+        shutil.copy(moordyn_file, inp)
+        for j in range(3):
+            w = 2 * np.pi / float(periods[j])
+            amp = float(amplitudes[j])
+            t = np.arange(0.0, (cycles + 1) * float(periods[j]) + dt / 2, dt)
+            ramp = np.where(
+                t < periods[j], 0.5 * (1 - np.cos(np.pi * t / periods[j])), 1.0
+            )
+            dramp = np.where(
+                t < periods[j],
+                0.5 * np.pi / periods[j] * np.sin(np.pi * t / periods[j]),
+                0.0,
+            )
+            s, c = np.sin(w * t), np.cos(w * t)
+            q = np.tile(np.asarray(q0, float), (t.size, 1))
+            v = np.zeros((t.size, 3))
+            q[:, j] += amp * ramp * s
+            v[:, j] = amp * (ramp * w * c + dramp * s)
+            force = _run_moordyn(moordyn, inp, fair, q, v, t, dt)
+            sel = t >= periods[j] - 1e-9
+            basis = np.stack([np.ones(sel.sum()), s[sel], c[sel]], axis=1)
+            coef, *_ = np.linalg.lstsq(basis, force[sel], rcond=None)
+            fit = basis @ coef
+            a, b = coef[1], coef[2]
+            added[:, j] = (k_static[:, j] + a / amp) / w**2
+            damp[:, j] = -b / (w * amp)
+            scale = np.hypot(a[j], b[j])
+            resid[j] = float(np.sqrt(np.mean((force[sel, j] - fit[:, j]) ** 2)) / scale)
+    return {
+        "added_mass": 0.5 * (added + added.T),
+        "damping": 0.5 * (damp + damp.T),
+        "residual": resid,
+    }
+
+
+def _run_moordyn(moordyn, inp, fair, q, v, t, dt):
+    """Hull force (surge, heave, pitch about the moving PRP) of MoorDyn under rigid motion."""
+    import os
+
+    def fairleads(qq, vv):
+        x = fair[:, 0] + qq[0] + fair[:, 2] * qq[2]
+        z = fair[:, 2] + qq[1] - fair[:, 0] * qq[2]
+        vx = np.full(len(fair), vv[0]) + fair[:, 2] * vv[2]
+        vz = np.full(len(fair), vv[1]) - fair[:, 0] * vv[2]
+        pos = np.stack([x, fair[:, 1], z], axis=1)
+        vel = np.stack([vx, np.zeros(len(fair)), vz], axis=1)
+        return pos, vel
+
+    out = np.zeros((t.size, 3))
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    saved = os.dup(1)
+    os.dup2(devnull, 1)  # MoorDyn prints every step to stdout
+    try:
+        system = moordyn.Create(str(inp))
+        pos, vel = fairleads(q[0], v[0])
+        if moordyn.Init(system, pos.ravel().tolist(), vel.ravel().tolist()) != 0:
+            raise DeckError(f"MoorDyn failed to initialise {inp}")
+        for k in range(t.size):
+            pos, vel = fairleads(q[k], v[k])
+            f = np.asarray(
+                moordyn.Step(
+                    system, pos.ravel().tolist(), vel.ravel().tolist(), t[k], dt
+                )
+            ).reshape(-1, 3)
+            rx = pos[:, 0] - q[k, 0]
+            rz = pos[:, 2] - q[k, 1]
+            out[k] = [f[:, 0].sum(), f[:, 2].sum(), (rz * f[:, 0] - rx * f[:, 2]).sum()]
+        moordyn.Close(system)
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+    return out

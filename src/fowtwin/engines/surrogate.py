@@ -788,7 +788,14 @@ def _assemble(m, rows, y, names, mirror, k_t, c_t, eta_t):
     return data
 
 
-_BUILD_KEYS = ("radiation_dt", "radiation_tmax", "heave_states", "surge_pitch_states")
+_BUILD_KEYS = (
+    "radiation_dt",
+    "radiation_tmax",
+    "heave_states",
+    "surge_pitch_states",
+    "mooring_dynamics",
+    "mooring_cycles",
+)
 
 
 def _check_build(m, build):
@@ -797,7 +804,12 @@ def _check_build(m, build):
         if value is None:
             continue
         stored = m.ds.attrs.get(f"build_{key}")
-        if stored is None or not np.isclose(float(stored), float(value)):
+        same = (
+            stored == value
+            if isinstance(value, str) or isinstance(stored, str)
+            else stored is not None and np.isclose(float(stored), float(value))
+        )
+        if not same:
             raise ValueError(
                 f"the surrogate model was built with {key} = {stored!r}, but the options "
                 f"ask for {value!r}; rebuild results/model/surrogate.nc"
@@ -815,6 +827,9 @@ def simulate(
     radiation_tmax=None,
     heave_states=None,
     surge_pitch_states=None,
+    mooring_dynamics=None,
+    mooring_amplitudes=None,
+    mooring_cycles=None,
 ):
     """Simulate one case with the surrogate (DESIGN §3).
 
@@ -833,9 +848,10 @@ def simulate(
         ``initial_state="periodic"``).
     channels : sequence of str, optional
         Output channels (default all :data:`fowtwin.engines.CHANNELS`).
-    radiation_dt, radiation_tmax, heave_states, surge_pitch_states : optional
+    radiation_dt, radiation_tmax, heave_states, surge_pitch_states, mooring_dynamics, \
+mooring_amplitudes, mooring_cycles : optional
         The ``engine.surrogate`` build settings; when given they must equal those the model
-        was built with (a stale model file is an error).
+        was built with (a stale model file is an error; amplitudes are not checked).
 
     Returns
     -------
@@ -860,6 +876,9 @@ def simulate(
         radiation_tmax=radiation_tmax,
         heave_states=heave_states,
         surge_pitch_states=surge_pitch_states,
+        mooring_dynamics=mooring_dynamics,
+        mooring_amplitudes=mooring_amplitudes,
+        mooring_cycles=mooring_cycles,
     )[0]
 
 
@@ -874,6 +893,9 @@ def simulate_batch(
     radiation_tmax=None,
     heave_states=None,
     surge_pitch_states=None,
+    mooring_dynamics=None,
+    mooring_amplitudes=None,
+    mooring_cycles=None,
 ):
     """Simulate many cases (same options as :func:`simulate`); one Dataset per case.
 
@@ -888,6 +910,8 @@ def simulate_batch(
             "radiation_tmax": radiation_tmax,
             "heave_states": heave_states,
             "surge_pitch_states": surge_pitch_states,
+            "mooring_dynamics": mooring_dynamics,
+            "mooring_cycles": mooring_cycles,
         },
     )
     if initial_state not in ("rest", "periodic"):
