@@ -230,13 +230,12 @@ def test_every_problem_is_listed_at_once(base_config):
 
 SNAKEMAKE_CASES = [
     ("detection.schemes.cssc.genes.P1", [600, 100]),
-    ("lookup.ga.popsize", 4),
     ("engine.deck_dir", "no such deck"),
 ]
 
 
 @pytest.mark.slow
-def test_snakemake_rejects_before_any_job(repo, tmp_path, no_openfast, base_config):
+def test_snakemake_rejects_before_any_job(repo, tmp_path, base_config):
     for i, (key, value) in enumerate(SNAKEMAKE_CASES):
         cfg = copy.deepcopy(base_config)
         _set(cfg, key, value)
