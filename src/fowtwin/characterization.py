@@ -506,7 +506,8 @@ def tmd_system_identification(
     fit_mass : bool
         Fit the moving mass too (else it is the TMD mass).
     seed : int
-        Seed of the noise (one generator per TMD and set-point, from ``seed``).
+        Seed of the noise (one generator per set-point, from ``seed``: every TMD gets the
+        same excitation signal, so mirror-image TMDs 2 and 3 identify identically).
 
     Returns
     -------
@@ -537,7 +538,7 @@ def tmd_system_identification(
         for j, period in enumerate(periods):
             k = float(tmd_rel.stiffness_from_period(period, mt))
             c = float(tmd_rel.damping_from_ratio(zeta, k, mt))
-            rng = np.random.default_rng([seed, i, j])
+            rng = np.random.default_rng([seed, j])  # same signal for every TMD
             force = pink_noise(n, dt, rms=force_rms, band=band, rng=rng)
             stroke = _sid_record(m, k, c, i, np.tile(force, repeats), dt, hull)[-n:]
             f_t = float(tmd_rel.natural_frequency(k, mt))
