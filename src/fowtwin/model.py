@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import os
 from pathlib import Path
 
 import numpy as np
@@ -98,6 +97,7 @@ def read_deck(deck_dir=None):
     reader = InputReader_OpenFAST()
     reader.FAST_InputFile = fst_path.name
     reader.FAST_directory = str(folder)
+    current = fst_path  # the file being read, named in the error
     try:
         reader.read_MainInput()
         fst = reader.fst_vt["Fst"]
@@ -109,18 +109,24 @@ def read_deck(deck_dir=None):
                 f"{fst_path}: CompMooring = {fst.get('CompMooring')!r}; the surrogate needs a "
                 "MoorDyn mooring (CompMooring = 3)"
             )
-        reader.read_ElastoDyn(os.path.join(folder, fst["EDFile"]))
+        current = Path(folder, fst["EDFile"])
+        reader.read_ElastoDyn(str(current))
         ed = reader.fst_vt["ElastoDyn"]
-        ed_dir = Path(folder, fst["EDFile"]).parent
-        reader.read_ElastoDynTower(os.path.join(ed_dir, ed["TwrFile"]))
-        reader.read_ElastoDynBlade(os.path.join(ed_dir, ed["BldFile1"]))
-        reader.read_HydroDyn(os.path.join(folder, fst["HydroFile"]))
-        reader.read_SeaState(os.path.join(folder, fst["SeaStFile"]))
+        ed_dir = current.parent
+        current = Path(ed_dir, ed["TwrFile"])
+        reader.read_ElastoDynTower(str(current))
+        current = Path(ed_dir, ed["BldFile1"])
+        reader.read_ElastoDynBlade(str(current))
+        current = Path(folder, fst["HydroFile"])
+        reader.read_HydroDyn(str(current))
+        current = Path(folder, fst["SeaStFile"])
+        reader.read_SeaState(str(current))
     except DeckError:
         raise
-    except (OSError, ValueError, IndexError, KeyError) as err:
+    except (OSError, ValueError, IndexError, KeyError, TypeError) as err:
         raise DeckError(
-            f"{fst_path}: cannot read the deck with openfast_io ({type(err).__name__}: {err})"
+            f"{current}: truncated or malformed deck file, openfast_io cannot read it "
+            f"({type(err).__name__}: {err}) (deck {fst_path})"
         ) from err
     blade = reader.fst_vt["ElastoDynBlade"]
     return {
@@ -190,6 +196,20 @@ def _wamit_k(i, j):
     return int(i >= 4) + int(j >= 4)
 
 
+def _wamit_table(path, columns):
+    """A numeric WAMIT table with ``columns`` columns; DeckError naming the file if not."""
+    try:
+        data = np.loadtxt(path, ndmin=2)
+    except (OSError, ValueError) as err:
+        raise DeckError(f"{path}: truncated or malformed WAMIT file ({err})") from err
+    if data.shape[0] == 0 or data.shape[1] != columns:
+        raise DeckError(
+            f"{path}: truncated or malformed WAMIT file ({data.shape[1]} columns, "
+            f"expected {columns})"
+        )
+    return data
+
+
 def read_wamit_hst(path, *, rho, g, ulen=1.0):
     """Hydrostatic restoring matrix from a WAMIT ``.hst`` file.
 
@@ -207,7 +227,7 @@ def read_wamit_hst(path, *, rho, g, ulen=1.0):
         rotation-rotation. [N m-1, N, N m rad-1]
     """
     c = np.zeros((6, 6))
-    for i, j, v in np.loadtxt(path, ndmin=2):
+    for i, j, v in _wamit_table(path, 3):
         i, j = int(i), int(j)
         c[i - 1, j - 1] = v * rho * g * ulen ** (2 + _wamit_k(i, j))
     return c
@@ -227,7 +247,18 @@ def read_wamit_1(path, *, rho, ulen=1.0):
     rows = [
         line.split() for line in Path(path).read_text().splitlines() if line.strip()
     ]
-    data = np.array([[float(v) for v in r] + [0.0] * (5 - len(r)) for r in rows])
+    try:  # PER <= 0 rows have 4 columns (no damping), the others 5
+        data = np.array([[float(v) for v in r] + [0.0] * (5 - len(r)) for r in rows])
+        bad = [
+            k for k, r in enumerate(rows) if len(r) != (4 if float(r[0]) <= 0 else 5)
+        ]
+    except ValueError as err:
+        raise DeckError(f"{path}: malformed WAMIT .1 file ({err})") from err
+    if bad or data.size == 0:
+        raise DeckError(
+            f"{path}: truncated or malformed WAMIT .1 file (row {bad[0] + 1 if bad else 1} "
+            "has the wrong number of columns: PER I J A [B])"
+        )
     per = data[:, 0]
     pos = np.unique(per[per > 0])
     omega = np.sort(2 * np.pi / pos)
@@ -265,7 +296,7 @@ def read_wamit_3(path, *, rho, g, ulen=1.0, heading=0.0):
     DeckError
         If the file has no data for the heading.
     """
-    data = np.loadtxt(path, ndmin=2)
+    data = _wamit_table(path, 7)
     sel = data[np.isclose(data[:, 1], heading)]
     if sel.size == 0:
         raise DeckError(f"{path}: no excitation for wave heading {heading} deg")
@@ -288,7 +319,7 @@ def read_wamit_12d(path, *, rho, g, ulen=1.0, heading=0.0):
         ``omega`` (n,) [rad s-1] and ``T`` (n, n, 6) complex with ``T[j, k] = conj(T[k, j])``,
         scaled by ``rho g L^k`` (k = 1 for forces, 2 for moments). [N m-2, N m m-2]
     """
-    data = np.loadtxt(path, ndmin=2)
+    data = _wamit_table(path, 9)
     sel = data[np.isclose(data[:, 2], heading) & np.isclose(data[:, 3], heading)]
     if sel.size == 0:
         raise DeckError(f"{path}: no QTF for wave heading {heading} deg")
