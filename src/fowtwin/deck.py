@@ -7,7 +7,13 @@ from pathlib import Path
 
 from fowtwin.errors import DeckError
 
-__all__ = ["ROSCO_DECK", "base_deck_dir", "deck_file", "rosco_discon_library"]
+__all__ = [
+    "ROSCO_DECK",
+    "base_deck_dir",
+    "deck_file",
+    "failing_file",
+    "rosco_discon_library",
+]
 
 #: Path of the base deck inside the ``rosco`` distribution.
 ROSCO_DECK = "Examples/Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi"
@@ -96,3 +102,42 @@ def rosco_discon_library():
         if name.startswith("libdiscon") and name.endswith((".so", ".dylib", ".dll")):
             return Path(dist.locate_file(f)).resolve()
     raise DeckError("the installed rosco package ships no libdiscon library")
+
+
+def failing_file(err):
+    """Name of the file a deck reader was parsing when it raised ``err``, if it can be found.
+
+    ``openfast_io`` raises bare ``IndexError``/``ValueError`` on a truncated input file
+    without naming it; the innermost traceback frame holding an open file object (or a
+    ``*file*`` path variable naming an existing file) tells which file it was.
+
+    Parameters
+    ----------
+    err : BaseException
+        The exception raised by the reader.
+
+    Returns
+    -------
+    str or None
+        The file's path, or ``None`` if no frame names one.
+    """
+    import io
+
+    tb, frames = err.__traceback__, []
+    while tb is not None:
+        frames.append(tb.tb_frame)
+        tb = tb.tb_next
+    for frame in reversed(frames):
+        for value in frame.f_locals.values():
+            if isinstance(value, io.IOBase) and isinstance(
+                getattr(value, "name", None), str
+            ):
+                return value.name
+        for key, value in frame.f_locals.items():
+            if (
+                "file" in key.lower()
+                and isinstance(value, str)
+                and Path(value).is_file()
+            ):
+                return value
+    return None

@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from fowtwin.deck import base_deck_dir, deck_file, rosco_discon_library
+from fowtwin.deck import base_deck_dir, deck_file, failing_file, rosco_discon_library
 from fowtwin.engines import CHANNELS, TMDS
 from fowtwin.errors import DeckError
 
@@ -662,9 +662,11 @@ def _base_deck(deck_dir, templates_dir):
             stc = reader.read_StC(
                 str(_templates_dir(templates_dir) / "hull_tmd_StC.dat")
             )
-    except (OSError, ValueError, IndexError, KeyError) as err:
+    except (OSError, ValueError, IndexError, KeyError, TypeError) as err:
+        where = failing_file(err) or fst
         raise DeckError(
-            f"cannot read the base deck {fst} with openfast_io: {err}"
+            f"{where}: truncated or malformed deck file, openfast_io cannot read it "
+            f"({type(err).__name__}: {err}) (base deck {fst})"
         ) from err
     if chatter.getvalue().strip():
         logger.debug("openfast_io: %s", chatter.getvalue().strip())
