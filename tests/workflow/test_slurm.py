@@ -325,8 +325,9 @@ def test_sweep_through_slurm_equals_local_run(slurm_cluster, tmp_path):
         timeout=SLURM_TIMEOUT_S,
     )
     ids = re.findall(r"has been submitted with SLURM jobid (\d+)", log)
-    # one job per sweep point (its test train), the aggregate and the figure
-    assert len(ids) == points + 2, log[-4000:]
+    # one job per sweep point (its test train), then the aggregate and the figure, which the
+    # profile groups into one job
+    assert len(ids) == points + 1, log[-4000:]
     assert len(set(ids)) == len(ids)
     for jobid in ids:
         show = _run(["scontrol", "show", "job", jobid], env=env).stdout

@@ -17,6 +17,9 @@ max-status-checks-per-second: 1
 # --slurm-init-seconds-before-status-checks), else Snakemake waits forever.
 slurm-logdir: logs/slurm     # sbatch logs of every job, kept under the workflow's logs/
 slurm-keep-successful-logs: true
+groups:                      # small jobs that follow each other run as one Slurm job
+  - sweep_aggregate=sweep_summary
+  - sweep_figure=sweep_summary
 default-resources:
   # slurm_account: "my_project"   # EDIT: your SLURM account (else the plugin guesses one)
   # slurm_partition: "compute"    # EDIT: your partition (else the cluster default)
