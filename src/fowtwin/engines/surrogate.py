@@ -693,7 +693,7 @@ def _simulate_interval(modal, c_out, d_out, state0, u, dt, n_out, *, periodic_u=
 # --------------------------------------------------------------------------------------
 # schedule checks
 # --------------------------------------------------------------------------------------
-def _check_schedule(schedule, case_id="?"):
+def _check_schedule(schedule, case_id="?", m_tmd=None):
     k = np.asarray(schedule["stiffness"].values, float)
     c = np.asarray(schedule["damping"].values, float)
     if k.ndim != 2 or k.shape[1] != _N_TMD:
@@ -710,6 +710,16 @@ def _check_schedule(schedule, case_id="?"):
             f"case {case_id}: TMD damping must be non-negative and finite [N s m-1], got "
             f"min {np.nanmin(c)!r}"
         )
+    if m_tmd is not None:  # eq. 9: C = 2 zeta sqrt(K m) with zeta in [0, 1]
+        zeta = c / (2.0 * np.sqrt(k * np.asarray(m_tmd, float)))
+        if np.any(zeta > 1.0 + 1e-9):
+            i, j = np.unravel_index(int(np.argmax(zeta)), zeta.shape)
+            raise ValueError(
+                f"case {case_id}: TMD {j + 1} damping ratio zeta = C/(2 sqrt(K m)) = "
+                f"{zeta[i, j]:.6g} (K = {k[i, j]:.6g} N m-1, C = {c[i, j]:.6g} N s m-1, "
+                f"m = {np.asarray(m_tmd, float)[j]:.6g} kg) is outside [0, 1]; allowed: "
+                "underdamped TMDs, C <= 2 sqrt(K m) (eq. 9)"
+            )
     bad = ~(
         np.isclose(k[:, 1], k[:, 2], rtol=1e-9)
         & np.isclose(c[:, 1], c[:, 2], rtol=1e-9)
@@ -980,7 +990,7 @@ def _drag(m, eta, dt_e, dt, so, k, c, locked=False):
 def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
     cid = case.case_id
     so = _resolve_options(case.fidelity, second_order)
-    k_s, c_s = _check_schedule(case.schedule, cid)
+    k_s, c_s = _check_schedule(case.schedule, cid, m.m_tmd)
     dt = float(case.dt)
     t_e, eta, dt_e, n_steps = _record(case.elevation, dt, case.tmax)
     f = _forces_on_grid(m, eta, dt_e, dt, so)
@@ -1038,6 +1048,26 @@ def _attrs(m, fidelity, case_id, second_order, initial):
         "initial_state": initial,
         "model_hash": m.hash,
     }
+
+
+_CHUNK = 16
+
+
+def _fd_rows(out, rows, q, u, wb, band, tower, n_f, n, n_steps):
+    """Time series of the output rows from frequency-domain responses into out (rows, P, t)."""
+    s_, sx, j_ = tower
+    full = np.zeros((q.shape[0], n_f // 2 + 1), complex)
+    for r, name in enumerate(rows):
+        if name == "twr":
+            x = (wb**2)[None, :] * (s_ * q[..., 0] - sx * q[..., 1] + j_ * q[..., 2])
+        elif name.startswith("ud"):
+            x = 1j * wb[None, :] * u[..., int(name[2])]
+        elif name.startswith("u"):
+            x = u[..., int(name[1])]
+        else:
+            x = q[..., int(name[1])]
+        full[:, band] = x
+        out[r] = np.fft.irfft(full, n=n_f, axis=1)[:, :n_steps] * (n_f / n)
 
 
 def simulate_constant(
@@ -1121,14 +1151,19 @@ def simulate_constant(
             "time": ("case", np.zeros(k.shape[0])),
         }
     )
-    _check_schedule(sched, "batch")
+    _check_schedule(sched, "batch", None if locked else m.m_tmd)
     dt = float(dt)
     t_e, eta, dt_e, n_steps = _record(elevation, dt, duration)
     n = eta.size
     n_f = _fine_n(n, dt_e, dt)
     if not locked:
         _check_dt(float(np.sqrt(k / m.m_tmd).max()), dt, "batch")
-    b_eq, wb, sb, band = _drag(m, eta, dt_e, dt, so, k, c, locked)
+    # parameter sets in chunks: per-set results do not depend on the chunking, and small
+    # chunks keep the (sets x frequencies x 3 x 3) temporaries in cache
+    chunks = [slice(i, i + _CHUNK) for i in range(0, k.shape[0], _CHUNK)]
+    parts = [_drag(m, eta, dt_e, dt, so, k[sl], c[sl], locked) for sl in chunks]
+    b_eq = np.concatenate([pt[0] for pt in parts])
+    _b, wb, sb, band = parts[0]
     p = k.shape[0]
     rows, mirror = _row_plan(m, names)
     time = np.arange(n_steps) * dt
@@ -1153,24 +1188,11 @@ def simulate_constant(
                 "batch",
             )
     else:
-        q, u = _solve_fd(m, wb, sb, k, c, b_eq, locked)
         s_, sx, j_ = m.tower
-        full = np.zeros((p, n_f // 2 + 1), complex)
         y = np.empty((len(rows), p, n_steps))
-        for r, name in enumerate(rows):
-            if name == "twr":
-                x = (wb**2)[None, :] * (
-                    s_ * q[..., 0] - sx * q[..., 1] + j_ * q[..., 2]
-                )
-            elif name.startswith("ud"):
-                x = 1j * wb[None, :] * u[..., int(name[2])]
-            elif name.startswith("u"):
-                x = u[..., int(name[1])]
-            else:
-                x = q[..., int(name[1])]
-            full[:, band] = x
-            y[r] = np.fft.irfft(full, n=n_f, axis=1)[:, :n_steps]
-            y[r] *= n_f / n
+        for sl in chunks:
+            q, u = _solve_fd(m, wb, sb, k[sl], c[sl], b_eq[sl], locked)
+            _fd_rows(y[:, sl], rows, q, u, wb, band, (s_, sx, j_), n_f, n, n_steps)
         y = np.moveaxis(y, 0, -1)
     eta_t = np.broadcast_to(np.interp(time, t_e, eta), (p, n_steps))
     data = _assemble(m, rows, y, names, mirror, k[:, None, :], c[:, None, :], eta_t)
