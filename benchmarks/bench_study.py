@@ -51,7 +51,7 @@ def main():
         )
         n_files = sum(1 for _ in (Path(wd) / "results").rglob("*") if _.is_file())
         print(f"results files: {n_files}")
-        again = subprocess.run([*cmd[:-2], "-n"], capture_output=True, text=True)
+        again = subprocess.run([*cmd, "-n"], capture_output=True, text=True)
         nothing = "Nothing to be done" in again.stdout + again.stderr
         print(f"second run: {'nothing to be done' if nothing else 'WOULD RERUN JOBS'}")
 
