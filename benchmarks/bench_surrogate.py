@@ -30,13 +30,24 @@ SS2 = {"Hs": 6.3, "Tp": 11.46, "gamma": 2.75, "f_low": 0.0514, "f_high": 0.2752}
 M_TMD = 686000.0
 
 
+CPU = []  # (label, median CPU time) of the last measurements, printed with the wall times
+
+
 def median_time(fn, repeats):
-    times = []
+    """Median wall time [s] of ``repeats`` calls; the median CPU time goes to ``CPU``."""
+    wall, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    CPU.append(statistics.median(cpu))
+    return statistics.median(wall)
+
+
+def cpu_note(n=1):
+    """The last n median CPU times as text (the machine is shared: CPU time is fairer)."""
+    return "CPU " + " / ".join(f"{c:.3f}" for c in CPU[-n:]) + " s"
 
 
 def clear_caches():
@@ -94,7 +105,8 @@ def main():
         print(
             f"1 case x 1 h, dt {dt} s, {n_int:3d} K/C intervals: "
             f"cold {median_time(cold, args.repeats):.3f} s, "
-            f"warm {median_time(warm, args.repeats):.3f} s (median of {args.repeats})"
+            f"warm {median_time(warm, args.repeats):.3f} s (median of {args.repeats}; "
+            f"{cpu_note(2)})"
         )
     k, c = population(60, rng)
     for channels in (None, ["PtfmPitch"]):
