@@ -21,8 +21,13 @@ ROOT = "IEA-15-240-RWT-UMaineSemi"
 
 
 def linked_deck(dest):
-    """A copy of rosco's deck (and its sibling turbine folder) made of symbolic links."""
+    """A copy of rosco's deck made of symbolic links: the deck folder, its sibling turbine
+    folder and the files beside them (the StC files of the hull TMDs)."""
     src = base_deck_dir()
+    dest.mkdir(parents=True, exist_ok=True)
+    for p in src.parent.iterdir():
+        if p.is_file():
+            os.symlink(p, dest / p.name)
     for folder in (src, src.parent / "IEA-15-240-RWT"):
         for p in folder.rglob("*"):
             if p.is_file():
