@@ -14,6 +14,7 @@ sched = controller_schedule(
     p.controller,
     read_dataset(i.lookup),
     calibration=cal,
+    mass=p.mass,
     detection=detection,
     fixed_sea_state=p.fixed_sea_state,
 )

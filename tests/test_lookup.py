@@ -60,14 +60,13 @@ def test_lookup_table_eqs_8_9():
     np.testing.assert_allclose(c / (2 * np.sqrt(k * 686000.0)), [0.1, 0.5])
 
 
-def test_interpolate_damping_linear_and_held():
+def test_interpolate_zeta_linear_and_held():
     tab = lookup.lookup_table(
         ["A", "B", "C"], [12.0, 8.0, 14.0], [0.2, 0.1, 0.6], mass=1.0
     )
-    c = dict(zip(["A", "B", "C"], tab["damping"].values, strict=True))
-    assert lookup.interpolate_damping(10.0, tab) == pytest.approx((c["A"] + c["B"]) / 2)
-    assert lookup.interpolate_damping(5.0, tab) == pytest.approx(c["B"])
-    assert lookup.interpolate_damping(20.0, tab) == pytest.approx(c["C"])
+    assert lookup.interpolate_zeta(10.0, tab) == pytest.approx(0.15)
+    assert lookup.interpolate_zeta(5.0, tab) == pytest.approx(0.1)
+    assert lookup.interpolate_zeta(20.0, tab) == pytest.approx(0.6)
 
 
 def test_evaluator_runs_other_engines_case_by_case(train, tmp_path, monkeypatch):

@@ -41,6 +41,7 @@ def test_fixed_schedule_is_one_row_of_the_block_tuning(table):
         "fixed",
         table,
         calibration=schedule.ideal_calibration(MASS),
+        mass=MASS,
         fixed_sea_state="SS2",
     )
     assert s.sizes["time"] == 1 and float(s["time"][0]) == 0.0
@@ -60,6 +61,7 @@ def test_detector_schedule_follows_te_and_starts_from_design(table):
         "cssc",
         table,
         calibration=schedule.ideal_calibration(MASS),
+        mass=MASS,
         detection=det,
         fixed_sea_state="SS2",
     )
@@ -71,9 +73,13 @@ def test_detector_schedule_follows_te_and_starts_from_design(table):
     np.testing.assert_allclose(k[2:], (2 * np.pi / te[1:]) ** 2 * MASS)
     c = s["damping"].sel(tmd=1).values
     c_tab = dict(zip(table["sea_state"].values, table["damping"].values, strict=True))
+    z_tab = dict(zip(table["sea_state"].values, table["zeta"].values, strict=True))
     assert c[2] == pytest.approx(c_tab["SS1"])  # Te = 8.0 s: SS1's C
-    assert c[3] == pytest.approx((c_tab["SS1"] + c_tab["SS2"]) / 2)  # midway in Te
-    assert c[-2] == pytest.approx(c_tab["SS4"])  # beyond the table: held
+    assert c[4] == pytest.approx(c_tab["SS2"])  # Te = 10.5 s: SS2's C
+    zeta = c / (2 * np.sqrt(k * MASS))
+    assert zeta[3] == pytest.approx((z_tab["SS1"] + z_tab["SS2"]) / 2)  # midway in Te
+    assert zeta[-2] == pytest.approx(z_tab["SS4"])  # beyond the table: held
+    assert np.all((zeta >= 0) & (zeta <= 1))
     np.testing.assert_array_equal(s["stiffness"].sel(tmd=2), s["stiffness"].sel(tmd=3))
 
 
@@ -83,17 +89,22 @@ def test_detector_schedule_rejects_bad_periods(table):
     )
     with pytest.raises(ValueError, match="after the first estimate"):
         schedule.controller_schedule(
-            "cssc", table, calibration=schedule.ideal_calibration(MASS), detection=det
+            "cssc",
+            table,
+            calibration=schedule.ideal_calibration(MASS),
+            mass=MASS,
+            detection=det,
         )
     with pytest.raises(ValueError, match="unknown controller"):
         schedule.controller_schedule(
-            "mpc", table, calibration=schedule.ideal_calibration(MASS)
+            "mpc", table, calibration=schedule.ideal_calibration(MASS), mass=MASS
         )
     with pytest.raises(ValueError, match="not in the lookup"):
         schedule.controller_schedule(
             "fixed",
             table,
             calibration=schedule.ideal_calibration(MASS),
+            mass=MASS,
             fixed_sea_state="SS9",
         )
 
@@ -128,6 +139,7 @@ def test_run_case_round_trip(table):
         "fixed",
         table,
         calibration=schedule.ideal_calibration(MASS),
+        mass=MASS,
         fixed_sea_state="SS1",
     )
     case = schedule.run_case(test, s, fidelity="full", dt=0.05, name="fixed_x")

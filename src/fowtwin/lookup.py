@@ -9,8 +9,8 @@ C = 2ζ√(Km) (eq. 9).
 * :func:`select_wave_region` picks the region: the zero up-crossing wave of height H_max,
   x_w waves centred on it, and a ramp-in of T_ramp before them.
 * :func:`block_period` gives the block's T_e (zero up-crossing T1/3 of its train).
-* :func:`lookup_table` assembles Te, ζ, K and C per sea state; :func:`interpolate_damping`
-  reads C off the table for an estimated Te between the blocks.
+* :func:`lookup_table` assembles Te, ζ, K and C per sea state; :func:`interpolate_zeta`
+  reads ζ off the table for an estimated Te between the blocks.
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from fowtwin.waves import significant_wave_statistics, zero_upcrossing_waves
 
 __all__ = [
     "block_period",
-    "interpolate_damping",
+    "interpolate_zeta",
     "lookup_table",
     "select_wave_region",
 ]
@@ -130,10 +130,13 @@ def lookup_table(sea_states, te, zeta, *, mass):
     )
 
 
-def interpolate_damping(te, table):
-    """C for estimated periods, interpolated linearly in T_e between the lookup's blocks.
+def interpolate_zeta(te, table):
+    """Damping ratio for estimated periods, interpolated linearly in T_e between the blocks.
 
-    Outside the table's range the nearest block's C is held (no extrapolation).
+    The lookup's optimum is a damping *ratio* per block; a schedule combines it with the
+    stiffness it actually commands, C = 2ζ√(K m) (eq. 9), so C matches the table at each
+    block's T_e and ζ stays inside the GA's bounds in between. Outside the table's range the
+    nearest block's ζ is held (no extrapolation).
 
     Parameters
     ----------
@@ -145,13 +148,13 @@ def interpolate_damping(te, table):
     Returns
     -------
     numpy.ndarray
-        Damping coefficient. [N s m-1]
+        Damping ratio. [-]
     """
     order = np.argsort(table["Te"].values)
     return np.interp(
         np.asarray(te, dtype=float),
         table["Te"].values[order],
-        table["damping"].values[order],
+        table["zeta"].values[order],
     )
 
 

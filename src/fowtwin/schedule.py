@@ -5,8 +5,9 @@ Every controller holds K and C piecewise constant between updates:
 * ``fixed``: one K and C for the whole test, the design tuning of one sea-state block (K from
   the block's T_e by eq. 8 and the block's lookup C).
 * ``pssc`` / ``cssc`` / ``fssc``: at each detector update, the target TMD frequency is the
-  detected wave frequency f_e = 1/T_e; C is read off the damping lookup table at T_e
-  (interpolated between sea-state blocks) and K follows eq. 8.
+  detected wave frequency f_e = 1/T_e; K follows from it (eq. 8 through the calibration),
+  the damping ratio ζ is read off the lookup table at T_e (interpolated between sea-state
+  blocks) and C = 2ζ√(K m) (eq. 9) with the commanded K.
 
 The per-TMD calibration f0 = a·k^b (eq. 10, Table 5) maps the target frequency to the
 stiffness command of each TMD: k_i = (f0 / a_i)^(1/b_i). With the ideal calibration
@@ -18,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from fowtwin.engines import TMDS, make_schedule
-from fowtwin.lookup import interpolate_damping
+from fowtwin.lookup import interpolate_zeta
 from fowtwin.tmd import stiffness_for_frequency
 
 __all__ = [
@@ -75,7 +76,7 @@ def stiffness_command(frequency, a, b):
 
 
 def controller_schedule(
-    controller, lookup, *, calibration, detection=None, fixed_sea_state=None
+    controller, lookup, *, calibration, mass, detection=None, fixed_sea_state=None
 ):
     """K(t), C(t) of the three TMDs for one controller.
 
@@ -87,6 +88,8 @@ def controller_schedule(
         Damping lookup (``Te``, ``damping`` on ``sea_state``; :func:`fowtwin.lookup.lookup_table`).
     calibration : Mapping
         ``a`` and ``b`` per TMD (eq. 10).
+    mass : float
+        TMD mass m of eq. 9. [kg]
     detection : xarray.Dataset, optional
         Detector output (``Te_detected`` on ``time`` = update instants); required for the
         detector controllers.
@@ -147,7 +150,8 @@ def controller_schedule(
             te = np.concatenate([[start_te], te])
     f0 = 1.0 / te
     k = stiffness_command(f0, calibration["a"], calibration["b"])
-    c = np.repeat(interpolate_damping(te, lookup)[:, None], len(TMDS), axis=1)
+    zeta = interpolate_zeta(te, lookup)
+    c = 2 * zeta[:, None] * np.sqrt(k * mass)
     sched = make_schedule(t, k, c)
     sched["Te"] = (
         "time",
