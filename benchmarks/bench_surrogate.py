@@ -14,17 +14,25 @@ Run: ``python benchmarks/bench_surrogate.py [--model results/model/surrogate.nc]
 
 from __future__ import annotations
 
-import argparse
-import statistics
-import time
-from pathlib import Path
+import os
 
-import numpy as np
+# The engine's matrices are small (40 x 40, 8 x 72 000): a multi-threaded BLAS only adds
+# synchronisation, which on a loaded 2-core machine costs up to 50x. One thread per process
+# (set before NumPy loads; workflow jobs get it from their `threads:`) is the fast setting.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
-from fowtwin import tmd
-from fowtwin.engines import Case, make_schedule
-from fowtwin.engines import surrogate as sg
-from fowtwin.waves import sea_state_train
+import argparse  # noqa: E402
+import statistics  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from fowtwin import tmd  # noqa: E402
+from fowtwin.engines import Case, make_schedule  # noqa: E402
+from fowtwin.engines import surrogate as sg  # noqa: E402
+from fowtwin.waves import sea_state_train  # noqa: E402
 
 SS2 = {"Hs": 6.3, "Tp": 11.46, "gamma": 2.75, "f_low": 0.0514, "f_high": 0.2752}
 M_TMD = 686000.0

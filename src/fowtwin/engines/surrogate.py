@@ -657,7 +657,10 @@ def _foh_filter(modal, u, dt, z0):
     mu = np.exp(lam * dt)
     g0 = (mu - 1.0) / lam
     g1 = (mu - 1.0 - lam * dt) / (lam**2 * dt)
-    wu = modal.vinv_b[:, : u.shape[1]] @ u.T  # (M, N)
+    vb = modal.vinv_b[:, : u.shape[1]]
+    # real BLAS on contiguous parts: a strided complex-by-real matmul is ~50x slower
+    ut = np.ascontiguousarray(u.T)
+    wu = np.ascontiguousarray(vb.real) @ ut + 1j * (np.ascontiguousarray(vb.imag) @ ut)
     z = np.empty_like(wu)
     for i in range(lam.size):
         z[i] = scipy.signal.lfilter(
@@ -684,7 +687,7 @@ def _simulate_interval(modal, c_out, d_out, state0, u, dt, n_out, *, periodic_u=
         z0 = (modal.vinv_full @ state0)[modal.keep]
     z = _foh_filter(modal, u, dt, z0)
     cm = (c_out @ modal.v_full)[:, modal.keep] * modal.weight
-    y = (cm @ z[:, :n_out]).real.T
+    y = (np.ascontiguousarray(cm) @ z).real[:, :n_out].T
     y += u[:n_out] @ d_out[:, : u.shape[1]].T
     state_end = ((modal.v_full[:, modal.keep] * modal.weight) @ z[:, -1]).real
     return y, state_end
