@@ -149,10 +149,16 @@ def _fake_runs(test_ds):
 
 
 def test_response_dataset_ratios_and_table(test_ds):
-    resp = postpro.response_dataset(_fake_runs(test_ds), test_ds, segment_s=300, bin_width=0.01)
+    resp = postpro.response_dataset(
+        _fake_runs(test_ds), test_ds, segment_s=300, bin_width=0.01
+    )
     assert resp["rao_PtfmPitch"].attrs["units"] == "degree2 m-2"
     ratio = resp["bin_ratio"]
-    for comp, expected in (("cssc/fixed", 1.44), ("fssc/fixed", 0.81), ("fssc/cssc", 0.81 / 1.44)):
+    for comp, expected in (
+        ("cssc/fixed", 1.44),
+        ("fssc/fixed", 0.81),
+        ("fssc/cssc", 0.81 / 1.44),
+    ):
         vals = ratio.sel(comparison=comp).values
         finite = vals[np.isfinite(vals)]
         assert finite.size > 10
