@@ -254,3 +254,13 @@ def test_synthesize_matches_direct_cosine_sum():
         @ comps["component_amplitude"].values,
         atol=1e-10,
     )
+
+
+def test_sea_state_trains_equal_single_trains():
+    many = waves.sea_state_trains(
+        "SS2", SS2, seed=4, durations={"a": 300, "b": 900}, dt=0.5
+    )
+    for label, length in (("a", 300), ("b", 900)):
+        one = waves.sea_state_train("SS2", SS2, seed=4, duration=length, dt=0.5)
+        np.testing.assert_array_equal(many[label]["Wave1Elev"], one["Wave1Elev"])
+        assert many[label].sizes["time"] == length / 0.5

@@ -29,6 +29,8 @@ __all__ = [
     "duration_convergence",
     "jonswap",
     "ramp_weights",
+    "sea_state_train",
+    "sea_state_trains",
     "significant_wave_statistics",
     "spectral_estimate",
     "synthesis_components",
@@ -318,6 +320,35 @@ def sea_state_train(
     ds["f_high_used"] = f_high
     ds.attrs.update(sea_state=str(sea_state), seed=int(seed), dt=float(dt))
     return ds
+
+
+def sea_state_trains(sea_state, spec, *, seed, durations, **synthesis):
+    """The trains of one sea-state block and seed for several record lengths at once.
+
+    The components depend only on (seed, sea-state name, spectrum settings), so each shorter
+    train is exactly the leading part of the longest one: it is synthesised once and cut.
+
+    Parameters
+    ----------
+    sea_state, spec, seed
+        As for :func:`sea_state_train`.
+    durations : Mapping
+        Label (e.g. ``"1h"``) -> record length. [s]
+    **synthesis
+        ``dt`` and the other keywords of :func:`sea_state_train`.
+
+    Returns
+    -------
+    dict
+        Label -> train dataset, as :func:`sea_state_train` would return for that length.
+    """
+    dt = synthesis["dt"]
+    longest = max(durations.values())
+    full = sea_state_train(sea_state, spec, seed=seed, duration=longest, **synthesis)
+    return {
+        label: full.isel(time=slice(0, int(round(length / dt))))
+        for label, length in durations.items()
+    }
 
 
 def _cutoffs(spec, cutoff, fraction, alpha):

@@ -21,14 +21,17 @@ rule spectra:
 
 rule synthesize_wave_train:
     output:
-        train="results/waves/trains/{sea_state}_seed{seed}_{duration}.nc",
+        trains=expand(
+            "results/waves/trains/{{sea_state}}_seed{{seed}}_{duration}.nc",
+            duration=config["waves"]["durations"],
+        ),
     log:
-        "logs/waves/synthesize_wave_train/{sea_state}_seed{seed}_{duration}.log",
+        "logs/waves/synthesize_wave_train/{sea_state}_seed{seed}.log",
     params:
         spec=lambda w: config["sea_states"][w.sea_state],
-        duration=lambda w: config["waves"]["durations"][w.duration],
+        durations=config["waves"]["durations"],
         synthesis=synthesis(),
-        provenance=lambda w: prov("waves", "sea_states"),
+        provenance=prov("waves", "sea_states"),
     script:
         "../../scripts/waves_train.py"
 
