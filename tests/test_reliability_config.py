@@ -236,22 +236,23 @@ SNAKEMAKE_CASES = [
 
 @pytest.mark.slow
 def test_snakemake_rejects_before_any_job(repo, tmp_path, base_config):
-    for i, (key, value) in enumerate(SNAKEMAKE_CASES):
+    procs = []
+    for i, (key, value) in enumerate(SNAKEMAKE_CASES):  # both at once (2 cores)
         cfg = copy.deepcopy(base_config)
         _set(cfg, key, value)
         bad = tmp_path / f"bad{i}.yaml"
         bad.write_text(yaml.safe_dump(cfg))
         wd = tmp_path / f"wd{i}"
-        proc = subprocess.run(
-            [sys.executable, "-m", "snakemake", "-s", str(repo / "Snakefile")]
-            + ["-d", str(wd), "--configfile", str(bad), "--cores", "1"],
-            capture_output=True,
-            text=True,
-            timeout=300,
+        cmd = [sys.executable, "-m", "snakemake", "-s", str(repo / "Snakefile")]
+        cmd += ["-d", str(wd), "--configfile", str(bad), "--cores", "1"]
+        proc = subprocess.Popen(
+            cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
         )
-        out = proc.stdout + proc.stderr
+        procs.append((key, wd, proc))
+    for key, wd, proc in procs:
+        out, _ = proc.communicate(timeout=300)
         assert proc.returncode != 0, out
         assert f"config key '{key}'" in out, out[-3000:]
         assert "Traceback" not in out or "ConfigError" in out
         assert not (wd / "results").exists()
-        assert not list(wd.rglob("*.nc")) if wd.exists() else True
+        assert not wd.exists() or not list(wd.rglob("*.nc"))
