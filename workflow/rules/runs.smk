@@ -17,6 +17,10 @@ rule simulate_case:
         case=r"[A-Za-z0-9][A-Za-z0-9_.-]*",
     retries: config["engine"]["openfast"]["retries"] if RUN_ENGINE == "openfast" else 0
     threads: 1
+    resources:
+        # in the rule (not only the profile) so that renamed sweep-point copies keep them
+        runtime=int(config["engine"]["openfast"]["timeout_s"] // 60) + 10,
+        mem_mb=4000,
     params:
         engine=RUN_ENGINE,
         options=RUN_OPTIONS,
