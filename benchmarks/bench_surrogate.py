@@ -155,7 +155,13 @@ def main():
         t_batch.append(
             median_time(
                 lambda e=e, kk=kk, cc=cc: sg.simulate_constant(
-                    e, kk, cc, model=model, dt=dt, initial_state="periodic"
+                    e,
+                    kk,
+                    cc,
+                    model=model,
+                    dt=dt,
+                    initial_state="periodic",
+                    channels=["PtfmPitch"],
                 ),
                 3,
             )
@@ -167,18 +173,24 @@ def main():
         t_size.append(
             median_time(
                 lambda kk=kk, cc=cc: sg.simulate_constant(
-                    eta, kk, cc, model=model, dt=dt, initial_state="periodic"
+                    eta,
+                    kk,
+                    cc,
+                    model=model,
+                    dt=dt,
+                    initial_state="periodic",
+                    channels=["PtfmPitch"],
                 ),
                 3,
             )
         )
     for d, a, b in zip(durations, t_single, t_batch, strict=True):
         print(
-            f"duration {d:6.0f} s: 1 case (60 intervals) {a:.3f} s, 60-set FD batch {b:.3f} s"
+            f"duration {d:6.0f} s: 1 case (60 intervals) {a:.3f} s, 60-set FD batch (pitch) {b:.3f} s"
         )
     for p, t in zip(sizes, t_size, strict=True):
         print(
-            f"batch of {p:3d} constant sets x 1 h (FD): {t:.3f} s ({1e3 * t / p:.1f} ms/set)"
+            f"batch of {p:3d} constant sets x 1 h (FD, pitch): {t:.3f} s ({1e3 * t / p:.1f} ms/set)"
         )
 
     import matplotlib
@@ -193,7 +205,9 @@ def main():
         "o-",
         label="1 case, 60 K/C intervals (TD)",
     )
-    ax1.plot(np.array(durations) / 3600, t_batch, "s-", label="60 constant sets (FD)")
+    ax1.plot(
+        np.array(durations) / 3600, t_batch, "s-", label="60 constant sets (FD, pitch)"
+    )
     ax1.set_xlabel("simulated duration [h]")
     ax1.set_ylabel("wall time [s]")
     ax1.set_title(f"cost vs duration, dt {dt} s (warm wave forces)")
@@ -202,7 +216,7 @@ def main():
     ax2.plot(sizes, t_size, "o-")
     ax2.set_xlabel("parameter sets in the batch")
     ax2.set_ylabel("wall time [s]")
-    ax2.set_title("cost vs batch size, 1 h, dt 0.05 s (FD)")
+    ax2.set_title("cost vs batch size, 1 h, dt 0.05 s (FD, PtfmPitch output)")
     ax2.grid(alpha=0.3)
     out = Path(__file__).with_name("bench_surrogate.png")
     fig.savefig(out, dpi=110, metadata={"Software": None})
