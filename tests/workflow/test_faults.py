@@ -114,9 +114,9 @@ def test_each_fault_fails_its_job_siblings_finish_rerun_redoes_only_failures(tmp
     assert n_runs == len(names)
 
     (tmp_path / "modes.json").unlink()  # the fault is gone
-    plan = run_snakemake(wd, "-n", *args)
-    assert re.search(r"simulate_case\s+5\b", plan.stdout), plan.stdout
-    run_snakemake(wd, *args)
+    rerun = run_snakemake(wd, *args)
+    stats = rerun.stdout + rerun.stderr  # Snakemake's job stats: only the 5 failed runs
+    assert re.search(r"simulate_case\s+5\b", stats), stats[-3000:]
     assert (healthy.stat().st_mtime_ns, _sha(healthy)) == done
     assert (tmp_path / "runs.txt").read_text().count("run") == n_runs + len(FAULTS)
     for mode in FAULTS:
