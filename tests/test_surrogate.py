@@ -103,7 +103,7 @@ def test_time_domain_equals_frequency_domain_batch(model):
         eta, [k, k * 1.5], [c, c], model=model, dt=0.05, initial_state="periodic"
     )
     rest = sg.simulate_constant(eta, [k, k * 1.5], [c, c], model=model, dt=0.05)
-    one = sg.simulate(case, model=model)
+    one = sg.simulate(case, model=model, drag_window=None)
     np.testing.assert_allclose(rest.PtfmPitch.isel(case=0), one.PtfmPitch, rtol=1e-10)
     for name in (
         "PtfmSurge",
@@ -313,3 +313,25 @@ def test_output_schema_and_determinism(model):
         sg.simulate(case, model=model, heave_states=3)
     sg.simulate(case, model=model, heave_states=8, radiation_dt=0.2)
     np.testing.assert_allclose(a.SStC2_ZQ, a.SStC3_ZQ)
+
+
+def test_drag_is_relinearised_per_window_of_a_changing_sea(model):
+    """A calm half then a storm half: per-window drag damps the calm half less."""
+    calm = random_record(1200.0, 0.1, hs=2.0, tp=9.0, seed=8).values
+    storm = random_record(1200.0, 0.1, hs=10.0, tp=14.0, seed=9).values
+    eta = xr.DataArray(
+        np.concatenate([calm, storm]),
+        dims="time",
+        coords={"time": np.arange(2 * calm.size) * 0.1},
+    )
+    k, c = tuned(20.0, 0.1)
+    case = Case(elevation=eta, schedule=constant_schedule(k, c), dt=0.1)
+    whole = sg.simulate(case, model=model, drag_window=None)
+    windowed = sg.simulate(case, model=model, drag_window=300.0)
+    huge = sg.simulate(case, model=model, drag_window=1e5)
+    xr.testing.assert_identical(whole.PtfmHeave, huge.PtfmHeave)
+    first = slice(300.0, 1200.0)
+    assert (
+        windowed.PtfmHeave.sel(time=first).std() > whole.PtfmHeave.sel(time=first).std()
+    )
+    assert "per 300 s window" in windowed.attrs["drag_linearisation"]

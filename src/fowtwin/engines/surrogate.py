@@ -843,6 +843,7 @@ def simulate(
     mooring_dynamics=None,
     mooring_amplitudes=None,
     mooring_cycles=None,
+    drag_window=600.0,
 ):
     """Simulate one case with the surrogate (DESIGN §3).
 
@@ -861,6 +862,11 @@ def simulate(
         ``initial_state="periodic"``).
     channels : sequence of str, optional
         Output channels (default all :data:`fowtwin.engines.CHANNELS`).
+    drag_window : float or None
+        Re-linearise the quadratic drag per window of this length [s] (from the response's
+        velocity std in each window), so a record whose sea state changes (the study's
+        tests) gets the damping of each block; only from rest and for records longer than
+        1.5 windows. None: one linearisation for the whole record.
     radiation_dt, radiation_tmax, heave_states, surge_pitch_states, mooring_dynamics, \
 mooring_amplitudes, mooring_cycles : optional
         The ``engine.surrogate`` build settings; when given they must equal those the model
@@ -892,6 +898,7 @@ mooring_amplitudes, mooring_cycles : optional
         mooring_dynamics=mooring_dynamics,
         mooring_amplitudes=mooring_amplitudes,
         mooring_cycles=mooring_cycles,
+        drag_window=drag_window,
     )[0]
 
 
@@ -909,6 +916,7 @@ def simulate_batch(
     mooring_dynamics=None,
     mooring_amplitudes=None,
     mooring_cycles=None,
+    drag_window=600.0,
 ):
     """Simulate many cases (same options as :func:`simulate`); one Dataset per case.
 
@@ -940,7 +948,9 @@ def simulate_batch(
                 f"expected a fowtwin.engines.Case, got {type(case).__name__}"
             )
         out.append(
-            _simulate_one(m, case, names, second_order, initial_state, modal_cache)
+            _simulate_one(
+                m, case, names, second_order, initial_state, modal_cache, drag_window
+            )
         )
     return out
 
@@ -948,16 +958,20 @@ def simulate_batch(
 def _run_intervals(
     m, f_full, n_steps, dt, starts, lengths, k_s, c_s, b_eq, rows, initial, cache, cid
 ):
-    """Row outputs (n_steps, n_rows) of the piecewise-constant system (exact FOH)."""
+    """Row outputs (n_steps, n_rows) of the piecewise-constant system (exact FOH).
+
+    ``b_eq`` is one linearised drag matrix (3, 3) or one per interval (n, 3, 3).
+    """
     u = f_full[:n_steps]
     y = np.zeros((n_steps, len(rows)))
     state = np.zeros(2 * _N_Q + m.radiation[0].shape[0])
-    for i0, length, kk, cc in zip(starts, lengths, k_s, c_s, strict=True):
+    b_all = np.broadcast_to(b_eq, (len(starts), 3, 3))
+    for i0, length, kk, cc, bb in zip(starts, lengths, k_s, c_s, b_all, strict=True):
         if length == 0:
             continue
-        key = (tuple(kk), tuple(cc), b_eq.tobytes(), tuple(rows))
+        key = (tuple(kk), tuple(cc), bb.tobytes(), tuple(rows))
         if key not in cache:
-            a, b = _state_space(m, kk, cc, b_eq)
+            a, b = _state_space(m, kk, cc, bb)
             cache[key] = (_modal(a, b), _output_matrices(m, a, b, rows))
         modal, (c_out, d_out) = cache[key]
         _check_dt(modal.omega_max, dt, cid)
@@ -990,7 +1004,9 @@ def _drag(m, eta, dt_e, dt, so, k, c, locked=False):
     return b_eq, w[band], spec[band], band
 
 
-def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
+def _simulate_one(
+    m, case, names, second_order, initial_state, modal_cache, drag_window=None
+):
     cid = case.case_id
     so = _resolve_options(case.fidelity, second_order)
     k_s, c_s = _check_schedule(case.schedule, cid, m.m_tmd)
@@ -1010,7 +1026,37 @@ def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
     wts = lengths / max(lengths.sum(), 1)
     k_mean = (wts[:, None] * k_s).sum(0, keepdims=True)
     c_mean = (wts[:, None] * c_s).sum(0, keepdims=True)
-    b_eq = _drag(m, eta, dt_e, dt, so, k_mean, c_mean)[0][0]
+    b_eq, wb, sb, band = _drag(m, eta, dt_e, dt, so, k_mean, c_mean)
+    b_eq = b_eq[0]
+    b_int = b_eq
+    note = "stochastic, per case, at the time-weighted mean TMD setting"
+    if (
+        drag_window is not None
+        and initial_state == "rest"
+        and n_steps * dt > 1.5 * drag_window
+    ):
+        starts, lengths, k_s, c_s, b_int = _windowed_drag(
+            m,
+            wb,
+            sb,
+            band,
+            eta.size,
+            n_steps,
+            dt,
+            dt_e,
+            starts,
+            lengths,
+            k_s,
+            c_s,
+            k_mean,
+            c_mean,
+            b_eq,
+            drag_window,
+        )
+        note = (
+            f"stochastic, per {drag_window:g} s window (sigma_v of the response at the "
+            "mean TMD setting in each window; one correction pass)"
+        )
     rows, mirror = _row_plan(m, names)
     y = _run_intervals(
         m,
@@ -1021,7 +1067,7 @@ def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
         lengths,
         k_s,
         c_s,
-        b_eq,
+        b_int,
         rows,
         initial_state,
         modal_cache,
@@ -1033,8 +1079,51 @@ def _simulate_one(m, case, names, second_order, initial_state, modal_cache):
     data = _assemble(m, rows, y, names, mirror, k_t, c_t, eta_t)
     ds = xr.Dataset({n: ("time", data[n]) for n in names}, coords={"time": time})
     ds.attrs.update(_attrs(m, case.fidelity, cid, so, initial_state))
+    ds.attrs["drag_linearisation"] = note
     ds.attrs["drag_damping_diagonal"] = np.diagonal(b_eq).tolist()
     return ds
+
+
+def _windowed_drag(
+    m,
+    wb,
+    sb,
+    band,
+    n,
+    n_steps,
+    dt,
+    dt_e,
+    starts,
+    lengths,
+    k_s,
+    c_s,
+    k_mean,
+    c_mean,
+    b_eq,
+    window,
+):
+    """Split the schedule at drag windows and give each piece its window's B_eq.
+
+    sigma_v per window is the standard deviation, within the window, of the hull velocity
+    response at the mean TMD setting and the record-wide B_eq (a first-order correction
+    for records whose sea state changes).
+    """
+    q, _u = _solve_fd(m, wb, sb, k_mean, c_mean, b_eq[None])
+    n_f = _fine_n(n, dt_e, dt)
+    full = np.zeros((3, n_f // 2 + 1), complex)
+    full[:, band] = 1j * wb[None, :] * q[0].T
+    vel = np.fft.irfft(full, n=n_f, axis=1)[:, :n_steps] * (n_f / n)
+    w_len = max(1, int(round(window / dt)))
+    w_starts = np.arange(0, n_steps, w_len)
+    coef = np.sqrt(8.0 / np.pi)
+    b_win = np.stack(
+        [coef * m.bquad * vel[:, i : i + w_len].std(axis=1)[None, :] for i in w_starts]
+    )
+    cuts = np.union1d(starts[lengths > 0], w_starts)
+    new_len = np.diff(np.append(cuts, n_steps))
+    sched_idx = np.searchsorted(starts, cuts, side="right") - 1
+    win_idx = np.searchsorted(w_starts, cuts, side="right") - 1
+    return cuts, new_len, k_s[sched_idx], c_s[sched_idx], b_win[win_idx]
 
 
 def _attrs(m, fidelity, case_id, second_order, initial):
@@ -1090,8 +1179,9 @@ def simulate_constant(
     """Many constant K/C parameter sets on one wave record at once (the GA batch path).
 
     Exactly the linear model of :func:`simulate` (same forces, radiation fit, and drag
-    linearisation per set). ``initial_state="rest"`` runs the exact time-domain recursion
-    per set (equal to :func:`simulate` of each set); ``"periodic"`` solves the periodic
+    linearisation per set, over the whole record). ``initial_state="rest"`` runs the exact
+    time-domain recursion per set (equal to :func:`simulate` of each set with
+    ``drag_window=None``); ``"periodic"`` solves the periodic
     steady state in the frequency domain for all sets together (fastest; equal to
     ``simulate(..., initial_state="periodic")``): right for long records, wrong for short
     windows that start from rest.
