@@ -69,7 +69,9 @@ def get_engine(name):
     try:
         return importlib.import_module(ENGINES[name])
     except KeyError:
-        raise KeyError(f"unknown engine {name!r}; known engines: {sorted(ENGINES)}") from None
+        raise KeyError(
+            f"unknown engine {name!r}; known engines: {sorted(ENGINES)}"
+        ) from None
 
 
 def make_schedule(time, stiffness, damping):
@@ -102,10 +104,14 @@ def make_schedule(time, stiffness, damping):
         raise ValueError("schedule times must start at 0 s and increase strictly")
     if not np.all(np.isfinite(k)) or np.any(k <= 0):
         bad = k[~(np.isfinite(k) & (k > 0))][0]
-        raise ValueError(f"TMD stiffness must be positive and finite [N m-1], got {bad!r}")
+        raise ValueError(
+            f"TMD stiffness must be positive and finite [N m-1], got {bad!r}"
+        )
     if not np.all(np.isfinite(c)) or np.any(c < 0):
         bad = c[~(np.isfinite(c) & (c >= 0))][0]
-        raise ValueError(f"TMD damping must be non-negative and finite [N s m-1], got {bad!r}")
+        raise ValueError(
+            f"TMD damping must be non-negative and finite [N s m-1], got {bad!r}"
+        )
     return xr.Dataset(
         {"stiffness": (("time", "tmd"), k), "damping": (("time", "tmd"), c)},
         coords={"time": t, "tmd": np.array(TMDS)},
@@ -147,12 +153,16 @@ class Case:
 
     def __post_init__(self):
         if self.fidelity not in FIDELITIES:
-            raise ValueError(f"fidelity must be one of {FIDELITIES}, got {self.fidelity!r}")
+            raise ValueError(
+                f"fidelity must be one of {FIDELITIES}, got {self.fidelity!r}"
+            )
         if not self.dt > 0:
             raise ValueError(f"dt must be positive [s], got {self.dt!r}")
         t = self.elevation["time"].values
         if t.size < 2 or t[0] != 0 or not np.allclose(np.diff(t), t[1] - t[0]):
-            raise ValueError("elevation must be on a uniform time coordinate starting at 0 s")
+            raise ValueError(
+                "elevation must be on a uniform time coordinate starting at 0 s"
+            )
         if not np.all(np.isfinite(self.elevation.values)):
             raise ValueError("elevation contains NaN or Inf")
         if self.duration is not None and self.duration > t[-1] + 1e-9:
@@ -163,7 +173,9 @@ class Case:
     @property
     def tmax(self):
         """Simulated time [s]."""
-        return float(self.duration if self.duration is not None else self.elevation.time[-1])
+        return float(
+            self.duration if self.duration is not None else self.elevation.time[-1]
+        )
 
     @property
     def case_id(self):
