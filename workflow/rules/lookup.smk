@@ -3,9 +3,8 @@
 # the simplified engine; the GA chains run through the generic rules ga_step / ga_best.
 from fowtwin.lookup import ga_problem as lookup_ga_problem
 
-LOOKUP_TRAIN = (
-    "results/waves/trains/{sea_state}_seed" + str(config["lookup"]["seed"]) + "_1h.nc"
-)
+LOOKUP_SEED = config["lookup"]["seed"]
+LOOKUP_TRAIN = f"results/waves/trains/{{sea_state}}_seed{LOOKUP_SEED}_1h.nc"
 
 GA_PROBLEMS.update(
     {
