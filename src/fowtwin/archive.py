@@ -34,17 +34,15 @@ import sys
 import tarfile
 import zlib
 from base64 import urlsafe_b64encode
-from collections.abc import Mapping
 from datetime import UTC, datetime
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path, PurePosixPath
 
-import numpy as np
 import yaml
 
 from fowtwin import __version__
 from fowtwin.errors import FowtwinError
-from fowtwin.io import atomic_path, config_sha256
+from fowtwin.io import atomic_path, config_sha256, plain
 
 logger = logging.getLogger(__name__)
 
@@ -90,17 +88,6 @@ ARCHIVED_SUFFIXES = (".nc", ".csv", ".md", ".png")
 
 class ArchiveError(FowtwinError, ValueError):
     """An archive is unreadable, or its members do not match its manifest."""
-
-
-def _plain(obj):
-    """Plain Python containers and scalars, for YAML."""
-    if isinstance(obj, Mapping):
-        return {str(k): _plain(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
-    if isinstance(obj, np.generic):
-        return obj.item()
-    return obj
 
 
 def archive_name(study, config):
@@ -387,8 +374,8 @@ def write_archive(path, files, *, config, provenance):
             raise ArchiveError(f"{src}: no such file to archive (as {arc})")
         members[arc] = Path(src)
     extra = {
-        "config.yaml": yaml.safe_dump(_plain(config), sort_keys=True).encode(),
-        "provenance.yaml": yaml.safe_dump(_plain(provenance), sort_keys=True).encode(),
+        "config.yaml": yaml.safe_dump(plain(config), sort_keys=True).encode(),
+        "provenance.yaml": yaml.safe_dump(plain(provenance), sort_keys=True).encode(),
     }
     clash = sorted(set(extra) & set(members))
     if clash:

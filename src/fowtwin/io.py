@@ -37,6 +37,7 @@ from fowtwin.errors import DatasetError
 __all__ = [
     "VARIABLES",
     "atomic_path",
+    "plain",
     "config_sha256",
     "provenance",
     "read_dataset",
@@ -99,7 +100,7 @@ def config_sha256(config):
     str
         Hex digest.
     """
-    text = yaml.safe_dump(_plain(config), sort_keys=True, default_flow_style=False)
+    text = yaml.safe_dump(plain(config), sort_keys=True, default_flow_style=False)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
@@ -124,7 +125,7 @@ def provenance(section_name, section, *, engine=None, engine_version=None):
         "fowtwin_version": __version__,
         "config_section": section_name,
         "config_sha256": config_sha256(section),
-        "config_yaml": yaml.safe_dump(_plain(section), sort_keys=True),
+        "config_yaml": yaml.safe_dump(plain(section), sort_keys=True),
     }
     if engine is not None:
         attrs["engine"] = str(engine)
@@ -132,12 +133,12 @@ def provenance(section_name, section, *, engine=None, engine_version=None):
     return attrs
 
 
-def _plain(obj):
+def plain(obj):
     """Turn Snakemake/YAML containers and NumPy scalars into plain Python for YAML."""
     if isinstance(obj, Mapping):
-        return {str(k): _plain(v) for k, v in obj.items()}
+        return {str(k): plain(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_plain(v) for v in obj]
+        return [plain(v) for v in obj]
     if isinstance(obj, np.generic):
         return obj.item()
     return obj
