@@ -239,6 +239,96 @@ def test_second_order_force_of_a_bichromatic_wave(model):
         np.testing.assert_allclose(f2[:, d], ref, atol=5e-4 * np.abs(ref).max())
 
 
+def test_second_order_force_between_qtf_nodes_is_the_bilinear_qtf_sum(model):
+    """Difference-frequency force of a multi-component wave off the QTF nodes.
+
+    Reference: the direct double sum over the components with the QTF interpolated by
+    scipy's RegularGridInterpolator (bilinear), ``F2 = sum_ij a_i a_j Re(T(w_i, w_j)
+    e^{i (w_i - w_j) t}) / 2 ...`` written as the mean drift plus twice each pair.
+    """
+    import scipy.interpolate
+
+    n, dt = 4000, 0.25  # record 1000 s: bins of 2 pi / 1000 rad/s
+    dw = 2 * np.pi / (n * dt)
+    t = np.arange(n) * dt
+    bins = np.array([97, 110, 124, 131, 150])  # 0.61 .. 0.94 rad/s, between QTF nodes
+    amp = np.array([0.8, 1.3, 1.0, 0.6, 0.9])
+    phase = np.array([0.3, 2.0, -1.1, 0.7, 2.9])
+    w = bins * dw
+    eta = xr.DataArray(
+        (amp[:, None] * np.cos(w[:, None] * t + phase[:, None])).sum(0),
+        dims="time",
+        coords={"time": t},
+    )
+    f2 = (
+        sg.wave_forces(eta, model=model).values
+        - sg.wave_forces(eta, model=model, second_order=False).values
+    )
+    w_q, q = model.qtf
+    lo, hi = model.diff_cutoff
+    c = amp * np.exp(1j * phase)
+    for d in range(3):
+        interp = [
+            scipy.interpolate.RegularGridInterpolator((w_q, w_q), part)
+            for part in (q[..., d].real, q[..., d].imag)
+        ]
+        ref = np.zeros(n)
+        for i in range(w.size):
+            for j in range(w.size):
+                mu = w[i] - w[j]
+                if mu < 0 or (0 < mu < lo) or mu > hi:
+                    continue
+                tq = interp[0]([w[i], w[j]])[0] + 1j * interp[1]([w[i], w[j]])[0]
+                term = c[i] * np.conj(c[j]) * tq * np.exp(1j * mu * t)
+                ref += (term.real if i == j else 2 * term.real)
+        np.testing.assert_allclose(f2[:, d], ref, atol=1e-9 * np.abs(ref).max())
+
+
+def test_modal_stepping_equals_dense_exact_discretisation():
+    """The blocked modal recursion vs the dense FOH map from one expm (independent).
+
+    A slow lightly damped mode, a fast heavily damped one (|mu|^-n would overflow, so
+    blocks are short) and a real pole; 5000 steps cross several chunks and blocks with
+    a remainder.
+    """
+    import scipy.linalg
+
+    a = np.array(
+        [
+            [0.0, 1.0, 0.0, 0.0, 0.0],
+            [-0.05, -0.002, 0.3, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, -1700.0, -80.0, 0.5],
+            [0.0, 0.2, 0.0, 0.0, -3.0],
+        ]
+    )
+    b = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0], [0.3, -0.2]])
+    dt, n = 0.05, 5000
+    rng = np.random.default_rng(4)
+    u = np.cumsum(rng.normal(size=(n, 2)), axis=0) * 0.01 + np.sin(
+        0.3 * np.arange(n)[:, None] * dt
+    )
+    modal = sg._modal(a, b)
+    pr = sg._propagators([modal], None, dt, n_in=2)[0]
+    assert 1 < pr.block < n and pr.chunk < n  # several blocks and chunks
+    s0 = np.array([0.4, -0.1, 0.02, 0.0, 0.3])
+    z = sg._foh_filter(modal, u, dt, modal.vinv_kept @ s0)
+    got = (modal.v_kept @ z).real.T
+    # dense exact FOH: expm of [[A dt, B dt, 0], [0, 0, I], [0, 0, 0]]
+    ns, ni = b.shape
+    big = np.zeros((ns + 2 * ni, ns + 2 * ni))
+    big[:ns, :ns] = a * dt
+    big[:ns, ns : ns + ni] = b * dt
+    big[ns : ns + ni, ns + ni :] = np.eye(ni)
+    e = scipy.linalg.expm(big)
+    phi, g0, g1 = e[:ns, :ns], e[:ns, ns : ns + ni], e[:ns, ns + ni :]
+    ref = np.empty((n, ns))
+    ref[0] = s0
+    for k in range(n - 1):
+        ref[k + 1] = phi @ ref[k] + g0 @ u[k] + g1 @ (u[k + 1] - u[k])
+    np.testing.assert_allclose(got, ref, atol=1e-10 * np.abs(ref).max())
+
+
 def bad_schedule(k, c):
     return xr.Dataset(
         {

@@ -31,8 +31,7 @@ from functools import cached_property
 from pathlib import Path
 
 import numpy as np
-import scipy.interpolate
-import scipy.signal
+import scipy.fft
 import xarray as xr
 
 from fowtwin import __version__
@@ -162,7 +161,8 @@ class SurrogateModel:
         """Memory transfer ``K(i w) = C (i w - A)^-1 B`` on ``omega`` -> (n, 3, 3)."""
         lam, cv, vb = self.radiation_modal
         d = 1.0 / (1j * np.asarray(omega)[:, None] - lam[None, :])
-        return np.einsum("im,wm,mj->wij", cv, d, vb)
+        outer = (cv.T[:, :, None] * vb[:, None, :]).reshape(lam.size, -1)  # (m, 3*3)
+        return (d @ outer).reshape(d.shape[0], cv.shape[0], vb.shape[1])
 
     @cached_property
     def equilibrium(self):
@@ -179,16 +179,6 @@ class SurrogateModel:
         w = self._v("qtf_omega1")
         t = self._v("qtf_re") + 1j * self._v("qtf_im")
         return w, t
-
-    @cached_property
-    def qtf_interpolators(self):
-        w, t = self.qtf
-        return [
-            scipy.interpolate.RegularGridInterpolator(
-                (w, w), part, bounds_error=False, fill_value=0.0
-            )
-            for part in (t.real, t.imag)
-        ]
 
     @cached_property
     def tower(self):
@@ -266,8 +256,24 @@ def _lru(cache, key, make, size=8):
     return value
 
 
-def _qtf_grid(m, n, dt):
-    """QTF interpolated onto the record's (omega_{J+K}, omega_K) pairs, cached by (n, dt)."""
+def _hat_basis(nodes, x):
+    """Linear-interpolation weights (len(nodes), len(x)): ``f(x) = sum_a f_a phi_a(x)``."""
+    phi = np.zeros((nodes.size, x.size))
+    i = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
+    t = (x - nodes[i]) / (nodes[i + 1] - nodes[i])
+    cols = np.arange(x.size)
+    phi[i, cols] = 1.0 - t
+    phi[i + 1, cols] = t
+    return phi
+
+
+def _qtf_plan(m, n, dt):
+    """Record-grid data of the difference-frequency sum, cached by (model, n, dt).
+
+    Bins ``k_lo..k_hi`` of the record inside the QTF's frequency range, the largest
+    difference bin ``j_max`` (``WvHiCOffD``), the difference bins kept (``WvLowCOffD``)
+    and the hat basis of the QTF's frequency nodes on those bins.
+    """
 
     def make():
         dw = 2 * np.pi / (n * dt)
@@ -278,17 +284,33 @@ def _qtf_grid(m, n, dt):
         if k_hi <= k_lo:
             return None
         j_max = min(int(np.floor(min(hi, w_q[-1] - w_q[0]) / dw + 1e-9)), k_hi - k_lo)
-        j = np.arange(j_max + 1)[:, None]
-        k = np.arange(k_lo, k_hi + 1)[None, :]
-        valid = (k + j) <= k_hi
-        valid &= (j * dw >= lo) | (j == 0)
-        pts = np.stack(np.broadcast_arrays((k + j) * dw, k * dw), axis=-1)
-        re, im = m.qtf_interpolators
-        t = re(pts.reshape(-1, 2)) + 1j * im(pts.reshape(-1, 2))
-        t = t.reshape(j.shape[0], k.shape[1], _N_HULL) * valid[..., None]
-        return k_lo, k_hi, j_max, t
+        j = np.arange(j_max + 1)
+        keep = (j * dw >= lo) | (j == 0)
+        phi = _hat_basis(w_q, np.arange(k_lo, k_hi + 1) * dw)
+        n_fft = scipy.fft.next_fast_len(k_hi - k_lo + 1 + j_max)
+        return k_lo, k_hi, j_max, keep, phi, n_fft
 
-    return _lru(_GRID_CACHE, (m.hash, n, round(dt, 12)), make, size=4)
+    return _lru(_GRID_CACHE, ("qtf", m.hash, n, round(dt, 12)), make, size=4)
+
+
+def _difference_sum(m, a, plan):
+    """``H_J = sum_K A_{J+K} A_K* T(w_{J+K}, w_K)`` for J = 0..j_max, (j_max + 1, 3).
+
+    T is the QTF interpolated bilinearly between its nodes, ``T(w1, w2) = sum_ab
+    phi_a(w1) T_ab phi_b(w2)``, so ``H_J = sum_ab T_ab sum_K P_a[J+K] P_b[K]*`` with
+    ``P_a[K] = phi_a(w_K) A_K``: cross-correlations, evaluated by FFT. Equal to summing
+    over the interpolated (J, K) grid, at a fraction of the cost.
+    """
+    k_lo, k_hi, j_max, keep, phi, n_fft = plan
+    _w, t = m.qtf
+    p = phi * a[k_lo : k_hi + 1][None, :]
+    f = scipy.fft.fft(p, n=n_fft, axis=1)  # (nodes, n_fft)
+    fc = np.conj(f)
+    h = np.empty((j_max + 1, _N_HULL), complex)
+    for d in range(_N_HULL):
+        g = np.ascontiguousarray(t[:, :, d]) @ fc
+        h[:, d] = scipy.fft.ifft((f * g).sum(axis=0))[: j_max + 1]
+    return h * keep[:, None]
 
 
 def _force_spectrum(m, eta, dt, second_order):
@@ -305,17 +327,10 @@ def _force_spectrum(m, eta, dt, second_order):
     xi[w > w_x[-1]] = 0.0
     spec = xi * y[:, None]
     if second_order:
-        grid = _qtf_grid(m, n, dt)
-        if grid is not None:
-            k_lo, k_hi, j_max, t = grid
-            a = 2.0 * y / n
-            a_pad = np.concatenate([a, np.zeros(j_max + 1, complex)])
-            kk = np.arange(k_lo, k_hi + 1)
-            prod = (
-                a_pad[kk[None, :] + np.arange(j_max + 1)[:, None]]
-                * np.conj(a[kk])[None, :]
-            )
-            h = np.einsum("jk,jkd->jd", prod, t)
+        plan = _qtf_plan(m, n, dt)
+        if plan is not None:
+            j_max = plan[2]
+            h = _difference_sum(m, 2.0 * y / n, plan)
             spec2 = np.zeros_like(spec)
             spec2[0] = n * h[0].real  # mean drift: sum |A_k|^2 Re T_kk
             spec2[1 : j_max + 1] = n * h[1:]
@@ -544,23 +559,34 @@ def rao(omega, stiffness, damping, *, model, drag_damping=None, locked=False):
 # --------------------------------------------------------------------------------------
 def _state_space(m, stiffness, damping, b_drag):
     """Continuous (A, B) of one parameter set; B maps generalised forces (6) to state."""
+    a, b = _state_space_batch(m, stiffness[None], damping[None], b_drag[None])
+    return a[0], b
+
+
+def _state_space_batch(m, stiffness, damping, b_drag):
+    """Continuous state matrices of P parameter sets: A (P, n, n) and the shared B (n, 6).
+
+    stiffness, damping : (P, 3) TMD K [N m-1] and C [N s m-1]; b_drag : (P, 3, 3).
+    """
     a_r, b_r, c_r = m.radiation
     nr = a_r.shape[0]
     n = 2 * _N_Q + nr
-    k6 = np.zeros((_N_Q, _N_Q))
-    b6 = np.zeros((_N_Q, _N_Q))
-    k6[:3, :3] = m.stiffness_hull
-    b6[:3, :3] = m.damping_hull + b_drag
-    k6[3:, 3:] = np.diag(stiffness)
-    b6[3:, 3:] = np.diag(damping)
+    p = stiffness.shape[0]
+    tmd = np.arange(3, _N_Q)
+    k6 = np.zeros((p, _N_Q, _N_Q))
+    b6 = np.zeros((p, _N_Q, _N_Q))
+    k6[:, :3, :3] = m.stiffness_hull
+    b6[:, :3, :3] = m.damping_hull + b_drag
+    k6[:, tmd, tmd] = stiffness
+    b6[:, tmd, tmd] = damping
     minv = m.mass_inv
-    a = np.zeros((n, n))
-    a[:_N_Q, _N_Q : 2 * _N_Q] = np.eye(_N_Q)
-    a[_N_Q : 2 * _N_Q, :_N_Q] = -minv @ k6
-    a[_N_Q : 2 * _N_Q, _N_Q : 2 * _N_Q] = -minv @ b6
-    a[_N_Q : 2 * _N_Q, 2 * _N_Q :] = -minv[:, :3] @ c_r
-    a[2 * _N_Q :, _N_Q : _N_Q + 3] = b_r
-    a[2 * _N_Q :, 2 * _N_Q :] = a_r
+    a = np.zeros((p, n, n))
+    a[:, :_N_Q, _N_Q : 2 * _N_Q] = np.eye(_N_Q)
+    a[:, _N_Q : 2 * _N_Q, :_N_Q] = -minv @ k6
+    a[:, _N_Q : 2 * _N_Q, _N_Q : 2 * _N_Q] = -minv @ b6
+    a[:, _N_Q : 2 * _N_Q, 2 * _N_Q :] = -minv[:, :3] @ c_r
+    a[:, 2 * _N_Q :, _N_Q : _N_Q + 3] = b_r
+    a[:, 2 * _N_Q :, 2 * _N_Q :] = a_r
     b = np.zeros((n, _N_Q))
     b[_N_Q : 2 * _N_Q] = minv
     return a, b
@@ -571,23 +597,35 @@ def _output_matrices(m, a, b, rows):
 
     Row names: ``q0..q2`` (hull displacements), ``u0..u2`` (TMD strokes), ``ud0..ud2``
     (stroke velocities), ``twr`` (inertial part of TwrBsMyt, ``-S x'' + Sx z'' - J th''``).
+    ``a`` may be one (n, n) or a stack (P, n, n): C is (rows, n) or (P, rows, n); D
+    (rows, 3) does not depend on K and C (:func:`_feedthrough`).
     """
-    n = a.shape[0]
-    s_, sx, j_ = m.tower
-    c = np.zeros((len(rows), n))
-    d = np.zeros((len(rows), _N_HULL))
+    n = a.shape[-1]
+    c = np.zeros(a.shape[:-2] + (len(rows), n))
     for r, name in enumerate(rows):
         if name == "twr":
-            coef = np.array([-s_, sx, -j_])
-            c[r] = coef @ a[_N_Q : _N_Q + 3]
-            d[r] = coef @ b[_N_Q : _N_Q + 3, :_N_HULL]
+            c[..., r, :] = _tower_coef(m) @ a[..., _N_Q : _N_Q + 3, :]
         elif name.startswith("ud"):
-            c[r, _N_Q + 3 + int(name[2])] = 1.0
+            c[..., r, _N_Q + 3 + int(name[2])] = 1.0
         elif name.startswith("u"):
-            c[r, 3 + int(name[1])] = 1.0
+            c[..., r, 3 + int(name[1])] = 1.0
         else:
-            c[r, int(name[1])] = 1.0
-    return c, d
+            c[..., r, int(name[1])] = 1.0
+    return c, _feedthrough(m, rows)
+
+
+def _tower_coef(m):
+    """TwrBsMyt inertial part per hull acceleration: ``(-S, Sx, -J)``."""
+    s_, sx, j_ = m.tower
+    return np.array([-s_, sx, -j_])
+
+
+def _feedthrough(m, rows):
+    """Direct hull-force term D (rows, 3) of the output rows (only ``twr`` has one)."""
+    d = np.zeros((len(rows), _N_HULL))
+    if "twr" in rows:
+        d[rows.index("twr")] = _tower_coef(m) @ m.mass_inv[:3, :_N_HULL]
+    return d
 
 
 def _row_plan(m, names):
@@ -617,80 +655,212 @@ def _row_plan(m, names):
 
 @dataclass
 class _Modal:
-    lam: np.ndarray  # continuous eigenvalues kept (Im >= 0)
+    lam: np.ndarray  # continuous eigenvalues kept (Im >= 0), (modes,)
     weight: np.ndarray  # 2 for complex pairs, 1 for real modes
     vinv_b: np.ndarray  # (modes, n_in)
     v_full: np.ndarray
     vinv_full: np.ndarray
     keep: np.ndarray
     omega_max: float
+    v_kept: np.ndarray  # (n, modes): kept right eigenvectors times weight
+    vinv_kept: np.ndarray  # (modes, n): kept rows of V^-1
 
 
-def _modal(a, b):
+def _groups(sizes):
+    """Indices grouped by equal size: [(size, indices), ...]."""
+    sizes = np.asarray(sizes)
+    return [(int(v), np.flatnonzero(sizes == v)) for v in np.unique(sizes)]
+
+
+def _modal_batch(a, b):
+    """Eigen-decompositions of a stack of state matrices a (P, n, n) -> P :class:`_Modal`.
+
+    One batched LAPACK call for all of them, one batched inverse, and the kept-mode
+    bookkeeping vectorised over the systems with the same number of kept modes.
+    """
     lam, v = np.linalg.eig(a)
     vinv = np.linalg.inv(v)
     keep = lam.imag >= 0
-    weight = np.where(lam.imag[keep] > 0, 2.0, 1.0)
-    return _Modal(
-        lam=lam[keep],
-        weight=weight,
-        vinv_b=(vinv @ b)[keep],
-        v_full=v,
-        vinv_full=vinv,
-        keep=keep,
-        omega_max=float(np.max(np.abs(lam.imag))),
-    )
+    omega_max = np.max(np.abs(lam.imag), axis=1)
+    out = [None] * a.shape[0]
+    for n_keep, grp in _groups(keep.sum(axis=1)):
+        order = np.argsort(~keep[grp], axis=1, kind="stable")[:, :n_keep]
+        lam_k = np.take_along_axis(lam[grp], order, axis=1)
+        weight = np.where(lam_k.imag > 0, 2.0, 1.0)
+        vinv_k = np.take_along_axis(vinv[grp], order[:, :, None], axis=1)
+        v_k = np.take_along_axis(v[grp], order[:, None, :], axis=2) * weight[:, None, :]
+        vinv_b = vinv_k @ b
+        for g, p in enumerate(grp):
+            out[p] = _Modal(
+                lam=lam_k[g],
+                weight=weight[g],
+                vinv_b=vinv_b[g],
+                v_full=v[p],
+                vinv_full=vinv[p],
+                keep=keep[p],
+                omega_max=float(omega_max[p]),
+                v_kept=v_k[g],
+                vinv_kept=vinv_k[g],
+            )
+    return out
 
 
-def _foh_filter(modal, u, dt, z0):
-    """Modal states of the exact first-order-hold recursion over the samples of ``u``.
+def _modal(a, b):
+    """Eigen-decomposition of one state matrix (n, n) as a :class:`_Modal`."""
+    return _modal_batch(a[None], b)[0]
 
-    Per mode ``z_{k+1} = mu z_k + (g0 - g1) w_k + g1 w_{k+1}`` with ``w = V^-1 B u``,
-    ``mu = exp(lam dt)``, ``g0 = (mu - 1)/lam``, ``g1 = (mu - 1 - lam dt)/(lam^2 dt)``:
-    one IIR filter per mode (``scipy.signal.lfilter``), ``z_0 = z0``.
 
-    Returns
-    -------
-    numpy.ndarray, shape (modes, N)
+#: Largest growth ``|mu|^-B = exp(|Re lam| dt B)`` of the scaled forcing inside one block
+#: of the prefix sum in :func:`_propagate` (e^300 ~ 1e130: far from overflow, and
+#: ``|mu|^B`` far from underflow). The sum's rounding error stays relative to its latest
+#: terms, so the block length costs no accuracy; the bound only keeps numbers finite.
+_SCAN_GROWTH = 300.0
+#: Longest block of :func:`_propagate` [steps] (its powers of mu are stored per system).
+_SCAN_BLOCK = 128
+#: Steps per chunk of :func:`_propagate` (its work buffer, 2 x modes floats per step,
+#: then stays in the L2 cache).
+_SCAN_CHUNK = 2048
+
+
+def _powers(mu, n):
+    """``mu^(j+1)`` for j < n, (n,) + mu.shape, by repeated doubling (relative error
+    ~ log2(n) eps; a complex exp per entry costs several times more)."""
+    out = np.empty((n,) + mu.shape, complex)
+    out[0] = mu
+    done = 1
+    while done < n:
+        step = min(done, n - done)
+        np.multiply(out[:step], out[done - 1], out=out[done : done + step])
+        done += step
+    return out
+
+
+@dataclass
+class _Propagator:
+    """Exact first-order-hold stepping of one constant system in modal form.
+
+    Per mode ``z_{k+1} = mu z_k + r_k``, ``r_k = (g0 - g1) w_k + g1 w_{k+1}``, with
+    ``w = V^-1 B u``, ``mu = exp(lam dt)``, ``g0 = (mu - 1)/lam`` and
+    ``g1 = (mu - 1 - lam dt)/(lam^2 dt)``. Outputs ``y = Re(C V z)``.
     """
-    lam = modal.lam
-    mu = np.exp(lam * dt)
-    g0 = (mu - 1.0) / lam
-    g1 = (mu - 1.0 - lam * dt) / (lam**2 * dt)
-    vb = modal.vinv_b[:, : u.shape[1]]
-    # real BLAS on contiguous parts: a strided complex-by-real matmul is ~50x slower
-    ut = np.ascontiguousarray(u.T)
-    wu = np.ascontiguousarray(vb.real) @ ut + 1j * (np.ascontiguousarray(vb.imag) @ ut)
-    z = np.empty_like(wu)
-    for i in range(lam.size):
-        z[i] = scipy.signal.lfilter(
-            [g1[i], g0[i] - g1[i]], [1.0, -mu[i]], wu[i], zi=[z0[i] - g1[i] * wu[i, 0]]
-        )[0]
+
+    modal: _Modal
+    coef: np.ndarray  # (2 n_in, 2 modes): [u_k, u_k+1] -> interleaved (Re, Im) of r_k
+    out: np.ndarray  # (2 modes, n_y): interleaved z -> y
+    grow: np.ndarray  # (B, modes): mu^(j+1)
+    inv_grow: np.ndarray
+    block: int
+    chunk: int
+
+
+def _propagators(modals, c_out, dt, n_in=_N_HULL):
+    """One :class:`_Propagator` per modal system, for inputs ``u`` (the first ``n_in``
+    generalised forces) and output rows ``c_out`` (P, n_y, n) of the physical state
+    (None: the modal states themselves). Vectorised over systems of equal size."""
+    out = [None] * len(modals)
+    for n_modes, grp in _groups([md.lam.size for md in modals]):
+        lam = np.stack([modals[p].lam for p in grp])
+        vb = np.stack([modals[p].vinv_b[:, :n_in] for p in grp])
+        ldt = lam * dt
+        mu = np.exp(ldt)
+        g0 = (mu - 1.0) / lam
+        g1 = (mu - 1.0 - ldt) / (lam**2 * dt)
+        coef = np.concatenate(
+            [
+                np.swapaxes((g0 - g1)[:, :, None] * vb, 1, 2),
+                np.swapaxes(g1[:, :, None] * vb, 1, 2),
+            ],
+            axis=1,
+        )  # (g, 2 n_in, modes)
+        coef_r = np.empty(coef.shape[:2] + (2 * n_modes,))
+        coef_r[..., 0::2] = coef.real
+        coef_r[..., 1::2] = coef.imag
+        if c_out is None:
+            res = np.broadcast_to(np.eye(2 * n_modes), (grp.size,) + (2 * n_modes,) * 2)
+        else:  # Re(cm z) = Re(cm) Re(z) - Im(cm) Im(z)
+            cm = c_out[grp] @ np.stack([modals[p].v_kept for p in grp])
+            res = np.empty((grp.size, 2 * n_modes, cm.shape[1]))
+            res[:, 0::2] = np.swapaxes(cm.real, 1, 2)
+            res[:, 1::2] = -np.swapaxes(cm.imag, 1, 2)
+        # one block length for the group: the fastest-decaying mode sets it
+        decay = float(np.max(-ldt.real)) if n_modes else 0.0
+        block = _SCAN_BLOCK if decay <= 0 else int(min(_SCAN_BLOCK, _SCAN_GROWTH / decay))
+        block = max(1, block)
+        grow = _powers(mu, block)  # (B, g, modes)
+        inv_grow = 1.0 / grow
+        for g, p in enumerate(grp):
+            out[p] = _Propagator(
+                modal=modals[p],
+                coef=coef_r[g],
+                out=res[g],
+                grow=grow[:, g],
+                inv_grow=inv_grow[:, g],
+                block=block,
+                chunk=block * max(1, _SCAN_CHUNK // block),
+            )
+    return out
+
+
+def _propagate(pr, u, z0, n_out, y):
+    """Step ``pr`` over the samples of ``u`` (N, n_in) from modal state ``z0``.
+
+    Writes the outputs of samples 0..n_out-1 (n_out <= N) into ``y`` (rows of a C-ordered
+    array) and returns the modal state at sample N - 1. Chunk by chunk: the forcing is
+    one real matrix product, then a blocked prefix sum (inside a block of B steps
+    ``z_{s+b+1} = mu^(b+1) (z_s + sum_{j<=b} mu^-(j+1) r_{s+j})``, with B short enough that
+    ``|mu|^-B`` stays finite, see ``_SCAN_GROWTH``; only positive powers of ``mu`` reach
+    the result), a short loop carries the block-start states ``z_s``, and one product
+    gives the outputs.
+    """
+    n = u.shape[0]
+    n_modes = pr.modal.lam.size
+    b = pr.block
+    buf = np.empty((1 + pr.chunk, 2 * n_modes))
+    zc = buf.view(complex)
+    starts = np.empty((-(-pr.chunk // b), n_modes), complex)
+    mu_b = pr.grow[-1]
+    z = np.array(z0, complex)
+    s = 0
+    while s < n - 1:
+        steps = min(pr.chunk, n - 1 - s)
+        nbk = -(-steps // b)
+        zc[0] = z
+        np.matmul(
+            np.concatenate([u[s : s + steps], u[s + 1 : s + steps + 1]], axis=1),
+            pr.coef,
+            out=buf[1 : steps + 1],
+        )
+        buf[steps + 1 : nbk * b + 1] = 0.0
+        blocks = zc[1 : nbk * b + 1].reshape(nbk, b, n_modes)
+        blocks *= pr.inv_grow
+        np.cumsum(blocks, axis=1, out=blocks)
+        starts[0] = z
+        for i in range(nbk - 1):
+            starts[i + 1] = mu_b * (starts[i] + blocks[i, -1])
+        blocks += starts[:nbk, None, :]
+        blocks *= pr.grow
+        hi = min(s + steps, n_out)
+        if hi > s:
+            np.matmul(buf[: hi - s], pr.out, out=y[s:hi])
+        z = zc[steps].copy()
+        s += steps
+    if n_out == n:
+        y[n - 1] = z.view(float) @ pr.out
     return z
 
 
-def _simulate_interval(modal, c_out, d_out, state0, u, dt, n_out, *, periodic_u=None):
-    """Exact FOH response over one interval of constant system.
+def _foh_filter(modal, u, dt, z0):
+    """Modal states (modes, N), complex, of the exact first-order-hold recursion over the
+    samples of ``u`` from ``z0`` (see :class:`_Propagator`)."""
+    pr = _propagators([modal], None, dt, n_in=u.shape[1])[0]
+    y = np.empty((u.shape[0], 2 * modal.lam.size))
+    _propagate(pr, u, z0, u.shape[0], y)
+    return y.view(complex).T
 
-    state0 : physical state at the first sample (n,); u : (L, n_in) inputs at the samples,
-    where the last row may be the first input of the next interval; n_out : number of
-    samples to return. ``periodic_u`` (N, n_in): start instead in the periodic steady state
-    of this input (one period = N steps, wrapping to its first row).
-    Returns the outputs (n_out, n_y) and the physical state at sample ``len(u) - 1``.
-    """
-    if periodic_u is not None:
-        mu = np.exp(modal.lam * dt)
-        wrapped = np.vstack([periodic_u, periodic_u[:1]])
-        zp = _foh_filter(modal, wrapped, dt, np.zeros(mu.size, complex))[:, -1]
-        z0 = zp / (1.0 - mu ** periodic_u.shape[0])
-    else:
-        z0 = (modal.vinv_full @ state0)[modal.keep]
-    z = _foh_filter(modal, u, dt, z0)
-    cm = (c_out @ modal.v_full)[:, modal.keep] * modal.weight
-    y = (np.ascontiguousarray(cm) @ z).real[:, :n_out].T
-    y += u[:n_out] @ d_out[:, : u.shape[1]].T
-    state_end = ((modal.v_full[:, modal.keep] * modal.weight) @ z[:, -1]).real
-    return y, state_end
+
+def _physical(modal, z):
+    """Physical state (n,) of modal coordinates z of the kept modes."""
+    return (modal.v_kept @ z).real
 
 
 # --------------------------------------------------------------------------------------
@@ -960,28 +1130,45 @@ def _run_intervals(
 ):
     """Row outputs (n_steps, n_rows) of the piecewise-constant system (exact FOH).
 
-    ``b_eq`` is one linearised drag matrix (3, 3) or one per interval (n, 3, 3).
+    ``b_eq`` is one linearised drag matrix (3, 3) or one per interval (n, 3, 3). The
+    systems not yet in ``cache`` are decomposed together (one batched eigen-solve).
     """
     u = f_full[:n_steps]
-    y = np.zeros((n_steps, len(rows)))
-    state = np.zeros(2 * _N_Q + m.radiation[0].shape[0])
+    y = np.empty((n_steps, len(rows)))
     b_all = np.broadcast_to(b_eq, (len(starts), 3, 3))
-    for i0, length, kk, cc, bb in zip(starts, lengths, k_s, c_s, b_all, strict=True):
+    keys = [
+        (tuple(kk), tuple(cc), bb.tobytes(), tuple(rows), dt)
+        for kk, cc, bb in zip(k_s, c_s, b_all, strict=True)
+    ]
+    new = {}
+    for i, key in enumerate(keys):
+        if lengths[i] > 0 and key not in cache and key not in new:
+            new[key] = i
+    if new:
+        idx = np.fromiter(new.values(), int)
+        a, b = _state_space_batch(m, k_s[idx], c_s[idx], b_all[idx])
+        modals = _modal_batch(a, b)
+        for md in modals:
+            _check_dt(md.omega_max, dt, cid)
+        c_out, _d = _output_matrices(m, a, b, rows)
+        cache.update(zip(new, _propagators(modals, c_out, dt), strict=True))
+    state = np.zeros(2 * _N_Q + m.radiation[0].shape[0])
+    for i0, length, key in zip(starts, lengths, keys, strict=True):
         if length == 0:
             continue
-        key = (tuple(kk), tuple(cc), bb.tobytes(), tuple(rows))
-        if key not in cache:
-            a, b = _state_space(m, kk, cc, bb)
-            cache[key] = (_modal(a, b), _output_matrices(m, a, b, rows))
-        modal, (c_out, d_out) = cache[key]
-        _check_dt(modal.omega_max, dt, cid)
+        pr = cache[key]
+        if initial == "periodic":
+            n_p = f_full.shape[0]
+            wrapped = np.vstack([f_full, f_full[:1]])
+            zp = _propagate(pr, wrapped, np.zeros(pr.modal.lam.size, complex), 0, y)
+            z0 = zp / (1.0 - np.exp(pr.modal.lam * dt * n_p))
+        else:
+            z0 = pr.modal.vinv_kept @ state
         # include the next interval's first sample: the FOH ramp of the last step needs it
         i1 = min(i0 + length + 1, n_steps)
-        pu = f_full if initial == "periodic" else None
-        yy, state = _simulate_interval(
-            modal, c_out, d_out, state, u[i0:i1], dt, length, periodic_u=pu
-        )
-        y[i0 : i0 + length] = yy
+        z = _propagate(pr, u[i0:i1], z0, length, y[i0 : i0 + length])
+        state = _physical(pr.modal, z)
+    y += u @ _feedthrough(m, rows).T
     return y
 
 
