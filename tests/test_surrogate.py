@@ -280,7 +280,7 @@ def test_second_order_force_between_qtf_nodes_is_the_bilinear_qtf_sum(model):
                     continue
                 tq = interp[0]([w[i], w[j]])[0] + 1j * interp[1]([w[i], w[j]])[0]
                 term = c[i] * np.conj(c[j]) * tq * np.exp(1j * mu * t)
-                ref += (term.real if i == j else 2 * term.real)
+                ref += term.real if i == j else 2 * term.real
         np.testing.assert_allclose(f2[:, d], ref, atol=1e-9 * np.abs(ref).max())
 
 

@@ -784,7 +784,9 @@ def _propagators(modals, c_out, dt, n_in=_N_HULL):
             res[:, 1::2] = -np.swapaxes(cm.imag, 1, 2)
         # one block length for the group: the fastest-decaying mode sets it
         decay = float(np.max(-ldt.real)) if n_modes else 0.0
-        block = _SCAN_BLOCK if decay <= 0 else int(min(_SCAN_BLOCK, _SCAN_GROWTH / decay))
+        block = (
+            _SCAN_BLOCK if decay <= 0 else int(min(_SCAN_BLOCK, _SCAN_GROWTH / decay))
+        )
         block = max(1, block)
         grow = _powers(mu, block)  # (B, g, modes)
         inv_grow = 1.0 / grow
