@@ -1127,6 +1127,29 @@ def simulate_batch(
     return out
 
 
+def _prepare(m, k_s, c_s, b_eq, used, rows, dt, cache, cid):
+    """Cache keys of the systems (K, C, B_eq) and propagators for the used ones missing
+    from ``cache``, decomposed together (one batched eigen-solve)."""
+    b_all = np.broadcast_to(b_eq, (len(k_s), 3, 3))
+    keys = [
+        (tuple(kk), tuple(cc), bb.tobytes(), tuple(rows), dt)
+        for kk, cc, bb in zip(k_s, c_s, b_all, strict=True)
+    ]
+    new = {}
+    for i, key in enumerate(keys):
+        if used[i] and key not in cache and key not in new:
+            new[key] = i
+    if new:
+        idx = np.fromiter(new.values(), int)
+        a, b = _state_space_batch(m, k_s[idx], c_s[idx], b_all[idx])
+        modals = _modal_batch(a, b)
+        for md in modals:
+            _check_dt(md.omega_max, dt, cid)
+        c_out, _d = _output_matrices(m, a, b, rows)
+        cache.update(zip(new, _propagators(modals, c_out, dt), strict=True))
+    return keys
+
+
 def _run_intervals(
     m, f_full, n_steps, dt, starts, lengths, k_s, c_s, b_eq, rows, initial, cache, cid
 ):
@@ -1137,23 +1160,7 @@ def _run_intervals(
     """
     u = f_full[:n_steps]
     y = np.empty((n_steps, len(rows)))
-    b_all = np.broadcast_to(b_eq, (len(starts), 3, 3))
-    keys = [
-        (tuple(kk), tuple(cc), bb.tobytes(), tuple(rows), dt)
-        for kk, cc, bb in zip(k_s, c_s, b_all, strict=True)
-    ]
-    new = {}
-    for i, key in enumerate(keys):
-        if lengths[i] > 0 and key not in cache and key not in new:
-            new[key] = i
-    if new:
-        idx = np.fromiter(new.values(), int)
-        a, b = _state_space_batch(m, k_s[idx], c_s[idx], b_all[idx])
-        modals = _modal_batch(a, b)
-        for md in modals:
-            _check_dt(md.omega_max, dt, cid)
-        c_out, _d = _output_matrices(m, a, b, rows)
-        cache.update(zip(new, _propagators(modals, c_out, dt), strict=True))
+    keys = _prepare(m, k_s, c_s, b_eq, np.asarray(lengths) > 0, rows, dt, cache, cid)
     state = np.zeros(2 * _N_Q + m.radiation[0].shape[0])
     for i0, length, key in zip(starts, lengths, keys, strict=True):
         if length == 0:
@@ -1453,6 +1460,7 @@ def simulate_constant(
         f = _forces_on_grid(m, eta, dt_e, dt, so)
         y = np.empty((p, n_steps, len(rows)))
         cache = {}
+        _prepare(m, k, c, b_eq, np.ones(p, bool), rows, dt, cache, "batch")
         for i in range(p):
             y[i] = _run_intervals(
                 m,
