@@ -1,7 +1,10 @@
 """Speed of the surrogate engine (issue 4 acceptance), medians of repeats.
 
-* one 1 h case at dt 0.05 s with a time-varying K/C schedule (``simulate``), cold (wave
-  forces computed) and warm (the record's wave forces cached, as in repeated evaluations);
+* one 1 h case at dt 0.05 s with a time-varying K/C schedule (``simulate``): "fresh model"
+  (a new model object, so its derived matrices are recomputed too, and no caches: the first
+  case of a process after reading ``surrogate.nc``), cold (wave forces and the QTF plan
+  computed; the model's derived matrices kept) and warm (the record's wave forces cached,
+  as in repeated evaluations of one record);
 * 60 one-hour cases with their own constant K/C (the lookup GA's population) through
   ``simulate_constant``: frequency domain (``initial_state="periodic"``) and time domain
   from rest (``initial_state="rest"``);
@@ -102,6 +105,10 @@ def main():
     for n_int in (1, 60, 360):
         case = Case(elevation=eta, schedule=varying_schedule(3600.0, n_int, rng), dt=dt)
 
+        def fresh(case=case):
+            clear_caches()
+            sg.simulate(case, model=sg.SurrogateModel(model.ds))
+
         def cold(case=case):
             clear_caches()
             sg.simulate(case, model=model)
@@ -112,9 +119,10 @@ def main():
         sg.simulate(case, model=model)
         print(
             f"1 case x 1 h, dt {dt} s, {n_int:3d} K/C intervals: "
+            f"fresh model {median_time(fresh, args.repeats):.3f} s, "
             f"cold {median_time(cold, args.repeats):.3f} s, "
             f"warm {median_time(warm, args.repeats):.3f} s (median of {args.repeats}; "
-            f"{cpu_note(2)})"
+            f"{cpu_note(3)})"
         )
     k, c = population(60, rng)
     for channels in (None, ["PtfmPitch"]):
