@@ -216,12 +216,15 @@ def main():
     ax1.plot(
         np.array(durations) / 3600, t_batch, "s-", label="60 constant sets (FD, pitch)"
     )
+    ax1.axhline(0.1, ls="--", color="grey", lw=1, label="target: 1 case of 1 h")
     ax1.set_xlabel("simulated duration [h]")
     ax1.set_ylabel("wall time [s]")
     ax1.set_title(f"cost vs duration, dt {dt} s (warm wave forces)")
     ax1.legend()
     ax1.grid(alpha=0.3)
     ax2.plot(sizes, t_size, "o-")
+    ax2.plot([60], [1.0], "x", color="grey", label="target: 60 sets in 1 s")
+    ax2.legend()
     ax2.set_xlabel("parameter sets in the batch")
     ax2.set_ylabel("wall time [s]")
     ax2.set_title("cost vs batch size, 1 h, dt 0.05 s (FD, PtfmPitch output)")
