@@ -56,6 +56,21 @@ def median_time(fn, repeats):
     return statistics.median(wall)
 
 
+def median_times(fns, repeats):
+    """Median wall times [s] of several variants, interleaved round by round (so machine
+    noise hits them alike); their median CPU times go to ``CPU``."""
+    wall = [[] for _ in fns]
+    cpu = [[] for _ in fns]
+    for _ in range(repeats):
+        for i, fn in enumerate(fns):
+            t0, c0 = time.perf_counter(), time.process_time()
+            fn()
+            wall[i].append(time.perf_counter() - t0)
+            cpu[i].append(time.process_time() - c0)
+    CPU.extend(statistics.median(c) for c in cpu)
+    return [statistics.median(w) for w in wall]
+
+
 def cpu_note(n=1):
     """The last n median CPU times as text (the machine is shared: CPU time is fairer)."""
     return "CPU " + " / ".join(f"{c:.3f}" for c in CPU[-n:]) + " s"
@@ -117,12 +132,11 @@ def main():
             sg.simulate(case, model=model)
 
         sg.simulate(case, model=model)
+        t_fresh, t_cold, t_warm = median_times((fresh, cold, warm), 3 * args.repeats)
         print(
             f"1 case x 1 h, dt {dt} s, {n_int:3d} K/C intervals: "
-            f"fresh model {median_time(fresh, args.repeats):.3f} s, "
-            f"cold {median_time(cold, args.repeats):.3f} s, "
-            f"warm {median_time(warm, args.repeats):.3f} s (median of {args.repeats}; "
-            f"{cpu_note(3)})"
+            f"fresh model {t_fresh:.3f} s, cold {t_cold:.3f} s, warm {t_warm:.3f} s "
+            f"(medians of {3 * args.repeats}, interleaved; {cpu_note(3)})"
         )
     k, c = population(60, rng)
     for channels in (None, ["PtfmPitch"]):
