@@ -458,7 +458,7 @@ def _sid_record(m, stiffness, damping, tmd_index, force, dt, hull):
     modal = sg._modal(a, b)
     sg._check_dt(modal.omega_max, dt, f"tmd{tmd_index + 1}-sid")
     z = sg._foh_filter(modal, u, dt, np.zeros(modal.lam.size, complex))
-    cm = (row @ modal.v_full)[modal.keep] * modal.weight
+    cm = row @ modal.v_kept
     return (cm @ z).real
 
 

@@ -592,13 +592,13 @@ def _state_space_batch(m, stiffness, damping, b_drag):
     return a, b
 
 
-def _output_matrices(m, a, b, rows):
-    """Linear output rows (C, D) of the state and the hull force.
+def _output_matrices(m, a, rows):
+    """State-to-output rows C of the output rows (the hull-force term is
+    :func:`_feedthrough`, the same for every K and C).
 
     Row names: ``q0..q2`` (hull displacements), ``u0..u2`` (TMD strokes), ``ud0..ud2``
     (stroke velocities), ``twr`` (inertial part of TwrBsMyt, ``-S x'' + Sx z'' - J th''``).
-    ``a`` may be one (n, n) or a stack (P, n, n): C is (rows, n) or (P, rows, n); D
-    (rows, 3) does not depend on K and C (:func:`_feedthrough`).
+    ``a`` may be one (n, n) or a stack (P, n, n): C is (rows, n) or (P, rows, n).
     """
     n = a.shape[-1]
     c = np.zeros(a.shape[:-2] + (len(rows), n))
@@ -611,7 +611,7 @@ def _output_matrices(m, a, b, rows):
             c[..., r, 3 + int(name[1])] = 1.0
         else:
             c[..., r, int(name[1])] = 1.0
-    return c, _feedthrough(m, rows)
+    return c
 
 
 def _tower_coef(m):
@@ -656,13 +656,9 @@ def _row_plan(m, names):
 @dataclass
 class _Modal:
     lam: np.ndarray  # continuous eigenvalues kept (Im >= 0), (modes,)
-    weight: np.ndarray  # 2 for complex pairs, 1 for real modes
     vinv_b: np.ndarray  # (modes, n_in)
-    v_full: np.ndarray
-    vinv_full: np.ndarray
-    keep: np.ndarray
-    omega_max: float
-    v_kept: np.ndarray  # (n, modes): kept right eigenvectors times weight
+    omega_max: float  # largest |Im lam| of all modes [rad s-1]
+    v_kept: np.ndarray  # (n, modes): kept right eigenvectors, times 2 for complex pairs
     vinv_kept: np.ndarray  # (modes, n): kept rows of V^-1
 
 
@@ -693,11 +689,7 @@ def _modal_batch(a, b):
         for g, p in enumerate(grp):
             out[p] = _Modal(
                 lam=lam_k[g],
-                weight=weight[g],
                 vinv_b=vinv_b[g],
-                v_full=v[p],
-                vinv_full=vinv[p],
-                keep=keep[p],
                 omega_max=float(omega_max[p]),
                 v_kept=v_k[g],
                 vinv_kept=vinv_k[g],
@@ -1145,7 +1137,7 @@ def _prepare(m, k_s, c_s, b_eq, used, rows, dt, cache, cid):
         modals = _modal_batch(a, b)
         for md in modals:
             _check_dt(md.omega_max, dt, cid)
-        c_out, _d = _output_matrices(m, a, b, rows)
+        c_out = _output_matrices(m, a, rows)
         cache.update(zip(new, _propagators(modals, c_out, dt), strict=True))
     return keys
 
@@ -1162,15 +1154,15 @@ def _run_intervals(
     y = np.empty((n_steps, len(rows)))
     keys = _prepare(m, k_s, c_s, b_eq, np.asarray(lengths) > 0, rows, dt, cache, cid)
     state = np.zeros(2 * _N_Q + m.radiation[0].shape[0])
+    # periodic start (one interval): one period of the forcing, wrapping to its first row
+    wrapped = np.vstack([f_full, f_full[:1]]) if initial == "periodic" else None
     for i0, length, key in zip(starts, lengths, keys, strict=True):
         if length == 0:
             continue
         pr = cache[key]
-        if initial == "periodic":
-            n_p = f_full.shape[0]
-            wrapped = np.vstack([f_full, f_full[:1]])
+        if wrapped is not None:
             zp = _propagate(pr, wrapped, np.zeros(pr.modal.lam.size, complex), 0, y)
-            z0 = zp / (1.0 - np.exp(pr.modal.lam * dt * n_p))
+            z0 = zp / (1.0 - np.exp(pr.modal.lam * dt * f_full.shape[0]))
         else:
             z0 = pr.modal.vinv_kept @ state
         # include the next interval's first sample: the FOH ramp of the last step needs it
