@@ -13,7 +13,6 @@ Usage: python benchmarks/bench_detection.py [--repeat 5] [--stage]
 import argparse
 import os
 import resource
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -21,21 +20,13 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _timing import median_time
 
 from fowtwin import detection, ga
 from fowtwin.config import load_config
 from fowtwin.waves import test_train
 
 REPO = Path(__file__).resolve().parents[1]
-
-
-def _median_time(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def main():
@@ -85,9 +76,9 @@ def main():
                 f"bench_{scheme}_{test}", entry["problem"]
             )
             x = rng.uniform(problem.low, problem.high, (1, len(problem.genes)))
-            one = _median_time(lambda: obj(x), args.repeat * 4)  # noqa: B023
+            one = median_time(lambda: obj(x), args.repeat * 4)  # noqa: B023
             state = ga.initialize(problem, obj)
-            gen = _median_time(
+            gen = median_time(
                 lambda: ga.advance(state, obj, until=1),  # noqa: B023
                 args.repeat,
             )

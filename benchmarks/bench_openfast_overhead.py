@@ -15,16 +15,17 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
+from _timing import median_time
 
 from fowtwin.engines import Case, make_schedule
 from fowtwin.engines import openfast as of
 from fowtwin.engines.openfast_deck import DeckSettings, output_channels, write_case_deck
-from fowtwin.engines.openfast_run import harvest
+from fowtwin.engines.openfast_run import UNIT_FACTORS, harvest
+from fowtwin.io import variable_attrs
 
 
 def _case(duration, fidelity, dt):
@@ -42,13 +43,10 @@ def _case(duration, fidelity, dt):
     return Case(elevation, sched, fidelity=fidelity, dt=dt, name="bench")
 
 
-def _median_time(fn, repeat):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
+def _openfast_unit(channel):
+    """An OpenFAST unit that the harvest converts to the channel's registry unit."""
+    target = variable_attrs(channel)["units"]
+    return next(u for (u, t) in UNIT_FACTORS if t == target)
 
 
 def _fake_outb(path, channels, n):
@@ -60,7 +58,7 @@ def _fake_outb(path, channels, n):
         fh.write(np.array([0.0, 0.05], dtype="<f8").tobytes())
         fh.write(np.int32(4).tobytes() + b"fake")
         fh.write(b"".join(s.ljust(10)[:10].encode() for s in names))
-        units = ["(s)"] + ["(m)"] * len(channels)
+        units = ["(s)"] + [f"({_openfast_unit(c)})" for c in channels]
         fh.write(b"".join(s.ljust(10)[:10].encode() for s in units))
         fh.write(np.zeros((n, len(channels)), dtype="<f8").tobytes())
 
@@ -80,7 +78,7 @@ def main():
         tmp = Path(tmp)
         write_case_deck(case, tmp / "warm", settings)  # reads the base deck once
         counter = iter(range(10**6))
-        deck_s = _median_time(
+        deck_s = median_time(
             lambda: write_case_deck(case, tmp / f"d{next(counter)}", settings),
             args.repeat,
         )
@@ -107,7 +105,7 @@ def main():
         else:
             outb = tmp / "fake.outb"
             _fake_outb(outb, channels, round(case.tmax / case.dt) + 1)
-        harvest_s = _median_time(
+        harvest_s = median_time(
             lambda: harvest(
                 outb,
                 channels=channels,

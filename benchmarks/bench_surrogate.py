@@ -26,10 +26,9 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import argparse  # noqa: E402
-import statistics  # noqa: E402
-import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
+import _timing  # noqa: E402
 import numpy as np  # noqa: E402
 
 from fowtwin import tmd  # noqa: E402
@@ -46,29 +45,15 @@ CPU = []  # (label, median CPU time) of the last measurements, printed with the 
 
 def median_time(fn, repeats):
     """Median wall time [s] of ``repeats`` calls; the median CPU time goes to ``CPU``."""
-    wall, cpu = [], []
-    for _ in range(repeats):
-        t0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    CPU.append(statistics.median(cpu))
-    return statistics.median(wall)
+    return median_times([fn], repeats)[0]
 
 
 def median_times(fns, repeats):
-    """Median wall times [s] of several variants, interleaved round by round (so machine
-    noise hits them alike); their median CPU times go to ``CPU``."""
-    wall = [[] for _ in fns]
-    cpu = [[] for _ in fns]
-    for _ in range(repeats):
-        for i, fn in enumerate(fns):
-            t0, c0 = time.perf_counter(), time.process_time()
-            fn()
-            wall[i].append(time.perf_counter() - t0)
-            cpu[i].append(time.process_time() - c0)
-    CPU.extend(statistics.median(c) for c in cpu)
-    return [statistics.median(w) for w in wall]
+    """Median wall times [s] of several variants, interleaved (``_timing``); their median
+    CPU times go to ``CPU``."""
+    wall, cpu = _timing.median_times(fns, repeats)
+    CPU.extend(cpu)
+    return wall
 
 
 def cpu_note(n=1):

@@ -4,7 +4,6 @@ Run: python benchmarks/bench_waves.py [--stage]   (prints medians; not part of C
 """
 
 import argparse
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -12,20 +11,12 @@ import time
 from pathlib import Path
 
 import numpy as np
+from _timing import median_time
 
 from fowtwin import waves
 
 REPO = Path(__file__).resolve().parents[1]
 SS2 = {"Hs": 6.3, "Tp": 11.46, "gamma": 2.75, "f_low": 0.0514, "f_high": 0.2752}
-
-
-def _median(fn, repeats=5):
-    times = []
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times)
 
 
 def kernels():
@@ -39,14 +30,14 @@ def kernels():
                 np.outer(t[i : i + 8192], w) + comps["component_phase"].values
             ) @ comps["component_amplitude"].values
 
-    fast = _median(lambda: waves.synthesize(comps, t))
-    slow = _median(direct, repeats=3)
+    fast = median_time(lambda: waves.synthesize(comps, t), 5)
+    slow = median_time(direct, 3)
     print(
         f"3 h train, 500 components, dt 0.1 s: block synthesis {fast:.3f} s, "
         f"direct cosine sum {slow:.3f} s (x{slow / fast:.1f})"
     )
     eta = waves.synthesize(comps, t).values
-    zc = _median(lambda: waves.zero_upcrossing_waves(eta, t))
+    zc = median_time(lambda: waves.zero_upcrossing_waves(eta, t), 5)
     print(f"zero up-crossing of a 3 h train: {zc * 1e3:.1f} ms")
 
 
