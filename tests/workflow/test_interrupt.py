@@ -78,6 +78,24 @@ def assert_no_half_written_netcdf(root):
     return finals
 
 
+def _planned_outputs(wd, args):
+    """Outputs the resume will (re)create, with Snakemake's reason, from its dry run.
+
+    A job killed after its output was renamed into place but before Snakemake recorded it
+    as finished is incomplete: Snakemake reruns it (same bytes), so only the other outputs
+    must survive the resume untouched.
+    """
+    proc = run_snakemake(wd, "-n", "--rerun-incomplete", *args)
+    planned, outputs = {}, []
+    for line in proc.stdout.splitlines():
+        key, _, value = line.strip().partition(":")
+        if key == "output":
+            outputs = [(wd / out.strip()).resolve() for out in value.split(",")]
+        elif key == "reason":
+            planned.update(dict.fromkeys(outputs, value.strip()))
+    return planned
+
+
 def _resume(wd, args):
     run_snakemake(wd, "--unlock", *args)
     run_snakemake(wd, "--rerun-incomplete", *args)
@@ -101,8 +119,16 @@ def test_kill_during_two_ga_chains_resumes_bit_identical(tmp_path):
             "kill came too late"
         )
     assert_no_half_written_netcdf(wd / "results")
-    # checkpoints of the steps done before the kill
-    done = {p: p.stat().st_mtime_ns for p in wd.glob("results/ga/*/gen00[02].nc")}
+    # checkpoints of the steps Snakemake recorded as done before the kill
+    run_snakemake(wd, "--unlock", *args)
+    planned = _planned_outputs(wd, args)
+    done = {}
+    for path in wd.glob("results/ga/*/gen00[02].nc"):
+        reason = planned.get(path.resolve())
+        if reason is None:
+            done[path] = path.stat().st_mtime_ns
+        else:  # an existing checkpoint is rerun only when Snakemake saw it unfinished
+            assert reason.startswith("Incomplete output files"), (path, reason)
     assert any(path.name == "gen002.nc" for path in done), sorted(done)
 
     _resume(wd, args)
