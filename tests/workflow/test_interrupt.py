@@ -127,8 +127,12 @@ def test_kill_during_two_ga_chains_resumes_bit_identical(tmp_path):
         reason = planned.get(path.resolve())
         if reason is None:
             done[path] = path.stat().st_mtime_ns
-        else:  # an existing checkpoint is rerun only when Snakemake saw it unfinished
-            assert reason.startswith("Incomplete output files"), (path, reason)
+        else:  # an existing checkpoint is rerun only when Snakemake saw it unfinished:
+            # --rerun-incomplete forces the incomplete files (no --force flag is given)
+            assert reason.startswith(("Forced execution", "Incomplete output files")), (
+                path,
+                reason,
+            )
     assert any(path.name == "gen002.nc" for path in done), sorted(done)
 
     _resume(wd, args)
