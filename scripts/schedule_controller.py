@@ -2,7 +2,8 @@
 
 from fowtwin.io import read_dataset, write_dataset
 from fowtwin.logs import script_logger
-from fowtwin.schedule import controller_schedule, ideal_calibration, read_calibration
+from fowtwin.schedule import controller_schedule, read_calibration
+from fowtwin.tmd import ideal_calibration
 
 script_logger(snakemake.log[0])
 i, p = snakemake.input, snakemake.params

@@ -1,4 +1,4 @@
-"""K/C schedules: eqs 8-10, calibration round trip, controllers, case assembly."""
+"""K/C schedules: controllers built on eqs 8-10, the calibration reader, case assembly."""
 
 import numpy as np
 import pytest
@@ -19,28 +19,11 @@ def table():
     )
 
 
-def test_ideal_calibration_is_eq8():
-    cal = schedule.ideal_calibration(MASS)
-    f0 = np.array([1 / 8.0, 1 / 13.0])
-    k = schedule.stiffness_command(f0, cal["a"], cal["b"])
-    np.testing.assert_allclose(k, ((2 * np.pi * f0) ** 2 * MASS)[:, None] * np.ones(3))
-
-
-def test_stiffness_command_inverts_calibration():
-    a, b = [0.1687, 0.1938, 0.1789], [0.4011, 0.3714, 0.3957]  # Table 5 of the study
-    f0 = np.linspace(0.07, 0.12, 5)
-    k = schedule.stiffness_command(f0, a, b)
-    for i in range(3):
-        np.testing.assert_allclose(
-            tmd.calibrated_frequency(k[:, i], a[i], b[i]), f0, rtol=1e-12
-        )
-
-
 def test_fixed_schedule_is_one_row_of_the_block_tuning(table):
     s = schedule.controller_schedule(
         "fixed",
         table,
-        calibration=schedule.ideal_calibration(MASS),
+        calibration=tmd.ideal_calibration(MASS),
         mass=MASS,
         fixed_sea_state="SS2",
     )
@@ -60,7 +43,7 @@ def test_detector_schedule_follows_te_and_starts_from_design(table):
     s = schedule.controller_schedule(
         "cssc",
         table,
-        calibration=schedule.ideal_calibration(MASS),
+        calibration=tmd.ideal_calibration(MASS),
         mass=MASS,
         detection=det,
         fixed_sea_state="SS2",
@@ -91,19 +74,19 @@ def test_detector_schedule_rejects_bad_periods(table):
         schedule.controller_schedule(
             "cssc",
             table,
-            calibration=schedule.ideal_calibration(MASS),
+            calibration=tmd.ideal_calibration(MASS),
             mass=MASS,
             detection=det,
         )
     with pytest.raises(ValueError, match="unknown controller"):
         schedule.controller_schedule(
-            "mpc", table, calibration=schedule.ideal_calibration(MASS), mass=MASS
+            "mpc", table, calibration=tmd.ideal_calibration(MASS), mass=MASS
         )
     with pytest.raises(ValueError, match="not in the lookup"):
         schedule.controller_schedule(
             "fixed",
             table,
-            calibration=schedule.ideal_calibration(MASS),
+            calibration=tmd.ideal_calibration(MASS),
             mass=MASS,
             fixed_sea_state="SS9",
         )
@@ -138,7 +121,7 @@ def test_run_case_round_trip(table):
     s = schedule.controller_schedule(
         "fixed",
         table,
-        calibration=schedule.ideal_calibration(MASS),
+        calibration=tmd.ideal_calibration(MASS),
         mass=MASS,
         fixed_sea_state="SS1",
     )

@@ -15,7 +15,7 @@ def test_stiffness_from_period_eq8():
 
 def test_frequency_and_period_invert_eq8():
     f = np.array([0.05, 0.1, 0.3])
-    k = tmd.stiffness_from_frequency(f, 500.0)
+    k = tmd.stiffness_from_period(1 / f, 500.0)
     np.testing.assert_allclose(tmd.natural_frequency(k, 500.0), f)
     np.testing.assert_allclose(tmd.natural_period(k, 500.0), 1 / f)
 
@@ -53,6 +53,23 @@ def test_ideal_spring_mass_calibration_has_exponent_one_half():
     assert fit["a"] == pytest.approx(1 / (2 * np.pi * np.sqrt(m)))
 
 
+def test_ideal_calibration_is_eq8():
+    cal = tmd.ideal_calibration(686000.0)
+    f0 = np.array([1 / 8.0, 1 / 13.0])
+    k = tmd.stiffness_command(f0, [cal["a"]] * 3, [cal["b"]] * 3)
+    np.testing.assert_allclose(k, ((2 * np.pi * f0) ** 2 * 686000.0)[:, None] * np.ones(3))
+
+
+def test_stiffness_command_inverts_calibration():
+    a, b = [0.1687, 0.1938, 0.1789], [0.4011, 0.3714, 0.3957]  # Table 5 of the study
+    f0 = np.linspace(0.07, 0.12, 5)
+    k = tmd.stiffness_command(f0, a, b)
+    for i in range(3):
+        np.testing.assert_allclose(
+            tmd.calibrated_frequency(k[:, i], a[i], b[i]), f0, rtol=1e-12
+        )
+
+
 @pytest.mark.parametrize(
     ("func", "args", "match"),
     [
@@ -62,6 +79,7 @@ def test_ideal_spring_mass_calibration_has_exponent_one_half():
         (tmd.damping_ratio, (np.nan, 1.0, 1.0), "damping must be >= 0"),
         (tmd.stiffness_for_frequency, (0.1, 0.2, 0.0), "exponent b"),
         (tmd.fit_calibration, ([1.0, 1.0], [0.1, 0.2]), "two distinct"),
+        (tmd.ideal_calibration, (0.0,), "mass must be positive"),
     ],
 )
 def test_bad_input_is_rejected(func, args, match):

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
+from fowtwin.tmd import damping_from_ratio, stiffness_from_period
 from fowtwin.waves import significant_wave_statistics, zero_upcrossing_waves
 
 __all__ = [
@@ -96,7 +97,10 @@ def block_period(elevation, time):
 
 
 def lookup_table(sea_states, te, zeta, *, mass):
-    """K and C per sea state from its T_e and optimal ζ (eqs 8-9).
+    """K and C per sea state from its T_e and optimal ζ.
+
+    K by :func:`fowtwin.tmd.stiffness_from_period` (eq. 8) and C by
+    :func:`fowtwin.tmd.damping_from_ratio` (eq. 9).
 
     Parameters
     ----------
@@ -116,8 +120,8 @@ def lookup_table(sea_states, te, zeta, *, mass):
     """
     te = np.asarray(te, dtype=float)
     zeta = np.asarray(zeta, dtype=float)
-    k = (2 * np.pi / te) ** 2 * mass
-    c = 2 * zeta * np.sqrt(k * mass)
+    k = stiffness_from_period(te, mass)
+    c = damping_from_ratio(zeta, k, mass)
     return xr.Dataset(
         {
             "Te": ("sea_state", te),
@@ -161,8 +165,9 @@ def interpolate_zeta(te, table):
 class PitchObjective:
     """Batch fitness of TMD damping ratios on one sea-state block's wave region.
 
-    For each ζ of a population, the three TMDs get K = ω_e² m (eq. 8) from the block's T_e
-    and C = 2ζ√(Km) (eq. 9); the simplified model runs the selected region (ramp-in
+    For each ζ of a population, the three TMDs get K from the block's T_e
+    (:func:`fowtwin.tmd.stiffness_from_period`, eq. 8) and C from ζ
+    (:func:`fowtwin.tmd.damping_from_ratio`, eq. 9); the simplified model runs the selected region (ramp-in
     included) and the fitness is the standard deviation of the chosen channel after the ramp
     (PtfmPitch by default; a weighted sum of several channels' standard deviations if
     ``weights`` names more than one).
@@ -187,7 +192,7 @@ class PitchObjective:
     def __init__(self, elevation, *, analysis_start, te, mass, simulate, weights=None):
         self.elevation = elevation
         self.analysis_start = float(analysis_start)
-        self.stiffness = (2 * np.pi / te) ** 2 * mass
+        self.stiffness = float(stiffness_from_period(te, mass))
         self.mass = float(mass)
         self.simulate = simulate
         self.weights = dict(weights or {"PtfmPitch": 1.0})
@@ -195,7 +200,7 @@ class PitchObjective:
     def __call__(self, genes):
         zeta = np.atleast_2d(np.asarray(genes, dtype=float))[:, 0]
         k = np.full((zeta.size, 3), self.stiffness)
-        c = 2 * zeta[:, None] * np.sqrt(k * self.mass)
+        c = damping_from_ratio(zeta[:, None], k, self.mass)
         out = self.simulate(self.elevation, k, c)
         after = out["time"].values >= self.analysis_start
         fitness = np.zeros(zeta.size)

@@ -11,7 +11,10 @@ Every controller holds K and C piecewise constant between updates:
 
 The per-TMD calibration f0 = a·k^b (eq. 10, Table 5) maps the target frequency to the
 stiffness command of each TMD: k_i = (f0 / a_i)^(1/b_i). With the ideal calibration
-a = 1/(2π√m), b = 1/2 this is exactly eq. 8.
+a = 1/(2π√m), b = 1/2 this is exactly eq. 8. The equations themselves live in
+:mod:`fowtwin.tmd` (:func:`~fowtwin.tmd.stiffness_command`,
+:func:`~fowtwin.tmd.damping_from_ratio`, :func:`~fowtwin.tmd.ideal_calibration`); this module
+only reads the calibration file (:func:`read_calibration`) and builds the schedules.
 """
 
 from __future__ import annotations
@@ -20,59 +23,17 @@ import numpy as np
 
 from fowtwin.engines import TMDS, make_schedule
 from fowtwin.lookup import interpolate_zeta
-from fowtwin.tmd import stiffness_for_frequency
+from fowtwin.tmd import damping_from_ratio, stiffness_command
 
 __all__ = [
     "CONTROLLERS",
     "controller_schedule",
-    "ideal_calibration",
+    "read_calibration",
     "schedule_on_grid",
-    "stiffness_command",
 ]
 
 #: Controller names: the fixed design tuning and the three detectors.
 CONTROLLERS = ("fixed", "pssc", "cssc", "fssc")
-
-
-def ideal_calibration(mass):
-    """Calibration of an ideal spring-mass TMD, f0 = (1/2π) √(k/m): a = 1/(2π√m), b = 1/2.
-
-    Parameters
-    ----------
-    mass : float
-        TMD mass. [kg]
-
-    Returns
-    -------
-    dict
-        ``a`` [Hz (N m-1)^-b] and ``b`` [-], one value per TMD.
-    """
-    a = 1.0 / (2 * np.pi * np.sqrt(mass))
-    return {"a": [a] * len(TMDS), "b": [0.5] * len(TMDS)}
-
-
-def stiffness_command(frequency, a, b):
-    """Stiffness command of each TMD for a target natural frequency (eq. 10 inverted).
-
-    Parameters
-    ----------
-    frequency : array-like, shape (n,)
-        Target TMD natural frequency f0. [Hz]
-    a, b : array-like, shape (3,)
-        Calibration of each TMD (f0 = a k^b). [Hz (N m-1)^-b], [-]
-
-    Returns
-    -------
-    numpy.ndarray, shape (n, 3)
-        Stiffness k_i = (f0 / a_i)^(1/b_i). [N m-1]
-    """
-    f = np.asarray(frequency, dtype=float)
-    return np.column_stack(
-        [
-            stiffness_for_frequency(f, float(ai), float(bi))
-            for ai, bi in zip(a, b, strict=True)
-        ]
-    )
 
 
 def controller_schedule(
@@ -87,9 +48,10 @@ def controller_schedule(
     lookup : xarray.Dataset
         Damping lookup (``Te``, ``damping`` on ``sea_state``; :func:`fowtwin.lookup.lookup_table`).
     calibration : Mapping
-        ``a`` and ``b`` per TMD (eq. 10).
+        ``a`` and ``b``, one per TMD or one for all (see
+        :func:`fowtwin.tmd.calibrated_frequency`, eq. 10).
     mass : float
-        TMD mass m of eq. 9. [kg]
+        TMD mass m (see :func:`fowtwin.tmd.damping_from_ratio`, eq. 9). [kg]
     detection : xarray.Dataset, optional
         Detector output (``Te_detected`` on ``time`` = update instants); required for the
         detector controllers.
@@ -149,9 +111,13 @@ def controller_schedule(
             t = np.concatenate([[0.0], t])
             te = np.concatenate([[start_te], te])
     f0 = 1.0 / te
-    k = stiffness_command(f0, calibration["a"], calibration["b"])
+    a, b = (
+        np.broadcast_to(np.asarray(calibration[key], dtype=float), len(TMDS))
+        for key in ("a", "b")
+    )
+    k = stiffness_command(f0, a, b)
     zeta = interpolate_zeta(te, lookup)
-    c = 2 * zeta[:, None] * np.sqrt(k * mass)
+    c = damping_from_ratio(zeta[:, None], k, mass)
     sched = make_schedule(t, k, c)
     sched["Te"] = (
         "time",
@@ -184,7 +150,10 @@ def schedule_on_grid(schedule, time):
 
 
 def read_calibration(path):
-    """Per-TMD calibration (a, b of eq. 10) fitted by the characterization stage.
+    """Per-TMD calibration (a, b of :func:`fowtwin.tmd.calibrated_frequency`) from a file.
+
+    The calibration is fitted by the characterization stage; this is its reader at the I/O
+    edge.
 
     Parameters
     ----------
