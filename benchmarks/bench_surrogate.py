@@ -96,9 +96,9 @@ def main():
     if args.model:
         model = sg.load_model(args.model)
     else:
-        from fowtwin.model import build_model
+        from fowtwin.model.build import build_model
 
-        model = sg.load_model(build_model())
+        model = sg.load_model(build_model(tmd_mass=M_TMD))
     rng = np.random.default_rng(0)
     dt = 0.05
     eta = train(3600.0)

@@ -2,7 +2,7 @@
 
 from fowtwin.io import write_dataset
 from fowtwin.logs import script_logger
-from fowtwin.model import build_model
+from fowtwin.model.build import build_model
 
 script_logger(snakemake.log[0])
 p = snakemake.params

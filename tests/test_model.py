@@ -2,11 +2,15 @@
 
 import numpy as np
 import pytest
-from _surrogate_model import built_model
+from _surrogate_model import built_model, config_tmd_mass
 
-from fowtwin import model as fm
-from fowtwin.deck import base_deck_dir
+from fowtwin.deck import base_deck_dir, default_stc_files, read_deck, read_stc_positions
 from fowtwin.errors import DeckError
+from fowtwin.model.build import build_model, model_hash
+from fowtwin.model.mass import ballast_without_tmds
+from fowtwin.model.mooring import mooring_state, mooring_system
+from fowtwin.model.radiation import era_fit, natural_periods, radiation_irf
+from fowtwin.model.wamit import read_wamit_1, read_wamit_hst
 
 #: OpenFAST v5.0.0 ElastoDyn summary (ED.sum) of the base deck: total mass [kg]
 #: (reported in notes/surrogate-design.md §2, an independent implementation of the same sum).
@@ -20,7 +24,7 @@ def ds():
 
 @pytest.fixture(scope="module")
 def deck():
-    return fm.read_deck()
+    return read_deck()
 
 
 def test_total_mass_equals_elastodyn_sum(ds):
@@ -65,6 +69,32 @@ def test_option_a_platform_plus_tmds_is_the_deck_platform(deck, ds):
     assert i_new == pytest.approx(i_old, rel=1e-9)
 
 
+def test_option_a_values_are_the_shared_ballast_booking(deck, ds):
+    """model.nc's optionA_* are exactly fowtwin.model.mass.ballast_without_tmds of the deck."""
+    ed = deck["elastodyn"]
+    pos = np.stack([ds.tmd_x.values, ds.tmd_y.values, ds.tmd_z.values], axis=1)
+    booking = ballast_without_tmds(
+        ed["PtfmMass"],
+        (ed["PtfmCMxt"], ed["PtfmCMyt"], ed["PtfmCMzt"]),
+        (ed["PtfmRIner"], ed["PtfmPIner"], ed["PtfmYIner"]),
+        tmd_mass=float(ds.tmd_mass[0]),
+        positions=pos,
+    )
+    for key in ("PtfmMass", "PtfmCMxt", "PtfmCMzt", "PtfmRIner", "PtfmPIner", "PtfmYIner"):
+        assert float(ds[f"optionA_{key}"]) == pytest.approx(booking[key], rel=1e-12, abs=1e-9)
+
+
+def test_model_tmd_mass_comes_from_the_caller(ds):
+    assert np.all(ds.tmd_mass.values == config_tmd_mass())
+    with pytest.raises(TypeError, match="tmd_mass"):
+        build_model()
+
+
+def test_tmds_heavier_than_the_platform_are_refused():
+    with pytest.raises(DeckError, match="reduce tmd.mass"):
+        build_model(tmd_mass=1.0e7, mooring_dynamics="none")
+
+
 def test_static_equilibrium_balances_vertical_forces(ds):
     q0 = ds.equilibrium.values
     c = ds.hydrostatic_stiffness.values
@@ -76,15 +106,15 @@ def test_static_equilibrium_balances_vertical_forces(ds):
 
 
 def test_mooring_stiffness_matches_finite_differences(deck, ds):
-    ms = fm.mooring_system(deck["moordyn_file"], float(ds.water_depth))
+    ms = mooring_system(deck["moordyn_file"], float(ds.water_depth))
     q0 = ds.equilibrium.values
     k = ds.mooring_stiffness.values
     for j in range(3):
         h = 0.05 if j < 2 else 1e-3
         dq = np.zeros(3)
         dq[j] = h
-        fp = fm._mooring_state(ms, q0 + dq)[0]
-        fn = fm._mooring_state(ms, q0 - dq)[0]
+        fp = mooring_state(ms, q0 + dq)[0]
+        fn = mooring_state(ms, q0 - dq)[0]
         col = -(fp - fn) / (2 * h)
         np.testing.assert_allclose(k[j, j], col[j], rtol=1e-2)
 
@@ -101,7 +131,7 @@ def test_irf_reproduces_wamit_added_mass(ds):
     w = ds.wamit_omega.values
     b = ds.radiation_damping.values
     t = np.arange(0.0, 120.0, 0.05)
-    k = fm.radiation_irf(w, b[:, 1:2, 1:2], t)[:, 0, 0]
+    k = radiation_irf(w, b[:, 1:2, 1:2], t)[:, 0, 0]
     for wi in (0.3, 0.5, 0.8, 1.2):
         a = float(ds.added_mass_inf[1, 1]) - np.trapezoid(k * np.sin(wi * t), t) / wi
         ref = np.interp(wi, w, ds.added_mass.values[:, 1, 1])
@@ -119,7 +149,7 @@ def test_natural_periods_undamped_oscillator():
     m = np.diag([2.0, 3.0])
     k = np.diag([8.0, 27.0])
     w = np.array([0.1, 10.0])
-    periods = fm.natural_periods(m, k, w, np.zeros((2, 2, 2)))
+    periods = natural_periods(m, k, w, np.zeros((2, 2, 2)))
     np.testing.assert_allclose(periods, [2 * np.pi / 2.0, 2 * np.pi / 3.0])
 
 
@@ -132,7 +162,7 @@ def test_era_recovers_a_known_system():
     from scipy.linalg import expm
 
     markov = np.stack([c @ expm(a * ti) @ b for ti in t])
-    a2, b2, c2 = fm.era_fit(markov, dt, 2)
+    a2, b2, c2 = era_fit(markov, dt, 2)
     np.testing.assert_allclose(
         np.sort_complex(np.linalg.eigvals(a2)),
         np.sort_complex(np.linalg.eigvals(a)),
@@ -146,7 +176,7 @@ def test_era_recovers_a_known_system():
 def test_wamit_hst_scaling(tmp_path):
     f = tmp_path / "x.hst"
     f.write_text("3 3 2.0\n3 5 0.5\n5 5 4.0\n")
-    c = fm.read_wamit_hst(f, rho=1000.0, g=10.0, ulen=2.0)
+    c = read_wamit_hst(f, rho=1000.0, g=10.0, ulen=2.0)
     assert c[2, 2] == pytest.approx(2.0 * 1e4 * 2.0**2)
     assert c[2, 4] == pytest.approx(0.5 * 1e4 * 2.0**3)
     assert c[4, 4] == pytest.approx(4.0 * 1e4 * 2.0**4)
@@ -155,15 +185,16 @@ def test_wamit_hst_scaling(tmp_path):
 def test_wamit_1_special_periods_and_scaling(tmp_path):
     f = tmp_path / "x.1"
     f.write_text("-1 3 3 5.0\n0 3 3 4.0\n6.283185307 3 3 3.0 2.0\n")
-    r = fm.read_wamit_1(f, rho=1000.0)
+    r = read_wamit_1(f, rho=1000.0)
     assert r["A0"][2, 2] == 5000.0 and r["Ainf"][2, 2] == 4000.0
     assert r["omega"][0] == pytest.approx(1.0)
     assert r["B"][0, 2, 2] == pytest.approx(2000.0)
 
 
 def test_stc_positions_of_the_deck():
-    files = fm.default_stc_files(base_deck_dir())
-    pos = fm.read_stc_positions(files)
+    files = default_stc_files(base_deck_dir())
+    pos = read_stc_positions(files)
+    np.testing.assert_array_equal(read_stc_positions(), pos)
     assert pos.shape == (3, 3)
     assert pos[:, 0].sum() == pytest.approx(0.0, abs=1e-3)
     assert pos[1, 1] == pytest.approx(-pos[2, 1])
@@ -171,11 +202,11 @@ def test_stc_positions_of_the_deck():
 
 def test_missing_stc_file_is_a_clear_error(tmp_path):
     with pytest.raises(DeckError, match="does not exist"):
-        fm.read_stc_positions([tmp_path / "nope.dat"])
+        read_stc_positions([tmp_path / "nope.dat"])
 
 
 def test_model_hash_is_stable(ds):
-    assert fm.model_hash(ds) == ds.attrs["model_hash"]
+    assert model_hash(ds) == ds.attrs["model_hash"]
 
 
 #: OpenFAST v5.0.0 free-decay periods of the base deck with full MoorDyn, TMDs absent (=

@@ -124,7 +124,7 @@ DECK_FILES = [
 
 @pytest.mark.parametrize("name", DECK_FILES)
 def test_truncated_deck_file_names_it_in_the_model_builder(tmp_path, name):
-    from fowtwin.model import read_deck
+    from fowtwin.deck import read_deck
 
     deck = linked_deck(tmp_path)
     truncate(deck / name)
@@ -139,7 +139,7 @@ def test_truncated_deck_file_names_it_in_the_model_builder(tmp_path, name):
 )
 @pytest.mark.parametrize("fraction", [0.5, 0.0])
 def test_truncated_wamit_file_names_it(tmp_path, ext, reader, fraction):
-    from fowtwin import model
+    from fowtwin.model import wamit as model
 
     src = base_deck_dir() / "HydroData" / f"{ROOT}{ext}"
     path = tmp_path / src.name
@@ -153,7 +153,7 @@ def test_truncated_wamit_file_names_it(tmp_path, ext, reader, fraction):
 
 
 def test_intact_wamit_files_still_read():
-    from fowtwin import model
+    from fowtwin.model import wamit as model
 
     root = base_deck_dir() / "HydroData" / ROOT
     c = model.read_wamit_hst(f"{root}.hst", rho=1025.0, g=9.80665)

@@ -1,9 +1,25 @@
-"""Locate and check the OpenFAST base deck (the IEA-15-240-RWT-UMaineSemi deck of ``rosco``)."""
+"""Locate, check and read the OpenFAST base deck (the IEA-15-240-RWT-UMaineSemi deck of
+``rosco``).
+
+Locating: :func:`base_deck_dir`, :func:`deck_file`, :func:`rosco_discon_library`. Reading:
+:func:`read_deck` (the parts the surrogate's model builder needs) and the one reader of the
+hull TMD positions, :func:`read_stc_positions` (used by the model builder and the OpenFAST deck
+writer alike).
+
+References
+----------
+.. [1] E. Gaertner et al., "Definition of the IEA 15-Megawatt Offshore Reference Wind
+   Turbine", NREL/TP-5000-75698, 2020.
+.. [2] C. Allen et al., "Definition of the UMaine VolturnUS-S Reference Platform Developed for
+   the IEA Wind 15-Megawatt Offshore Reference Wind Turbine", NREL/TP-5000-76773, 2020.
+"""
 
 from __future__ import annotations
 
 import importlib.metadata
 from pathlib import Path
+
+import numpy as np
 
 from fowtwin.errors import DeckError
 
@@ -13,6 +29,10 @@ __all__ = [
     "deck_file",
     "failing_file",
     "rosco_discon_library",
+    "DEFAULT_STC_FILES",
+    "default_stc_files",
+    "read_deck",
+    "read_stc_positions",
 ]
 
 #: Path of the base deck inside the ``rosco`` distribution.
@@ -141,3 +161,155 @@ def failing_file(err):
             ):
                 return value
     return None
+
+
+# --- reading the deck ------------------------------------------------------------------------
+
+#: The deck's hull StC files whose at-rest positions place TMDs 1..3 (rosco ships them next to
+#: the UMaineSemi folder; the three outer column centres, 10 m below the still-water line).
+DEFAULT_STC_FILES = tuple(f"StC-Force-Col{n}.dat" for n in (1, 2, 3))
+
+_STC_KEYS = ("StC_P_X", "StC_P_Y", "StC_P_Z")
+
+
+def default_stc_files(deck_dir=None):
+    """The deck's hull StC files :data:`DEFAULT_STC_FILES`, in the deck folder or its parent.
+
+    Parameters
+    ----------
+    deck_dir : str or path-like, optional
+        Base deck folder (``None`` = rosco's deck, see :func:`base_deck_dir`).
+
+    Returns
+    -------
+    list of pathlib.Path
+
+    Raises
+    ------
+    DeckError
+        If neither folder holds all three files.
+    """
+    folder = base_deck_dir(deck_dir)
+    for base in (folder, folder.parent):
+        files = [base / name for name in DEFAULT_STC_FILES]
+        if all(f.is_file() for f in files):
+            return files
+    raise DeckError(
+        f"no {list(DEFAULT_STC_FILES)} next to the deck {str(folder)!r}; set tmd.stc_files"
+    )
+
+
+def read_stc_positions(stc_files=None, deck_dir=None):
+    """At-rest positions of the three hull TMDs, read from ServoDyn StC input files.
+
+    Parameters
+    ----------
+    stc_files : sequence of path-like, optional
+        One StC file per TMD (``StC_P_X/Y/Z`` are read). ``None`` (or empty) = the deck's
+        :func:`default_stc_files`.
+    deck_dir : str or path-like, optional
+        Base deck folder for the default files (``None`` = rosco's deck).
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        x, y, z of TMDs 1..3 from the platform reference point. [m]
+
+    Raises
+    ------
+    DeckError
+        If the files are missing, not one per TMD, or lack a position key.
+    """
+    files = (
+        [Path(f) for f in stc_files] if stc_files else default_stc_files(deck_dir)
+    )
+    for path in files:
+        if not path.is_file():
+            raise DeckError(f"StC file {str(path)!r} does not exist")
+    if len(files) != len(DEFAULT_STC_FILES):
+        raise DeckError(
+            f"need one StC file per hull TMD ({len(DEFAULT_STC_FILES)}), got {len(files)}"
+        )
+    out = []
+    for path in files:
+        values = {}
+        for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+            parts = line.split()
+            if len(parts) >= 2 and parts[1] in _STC_KEYS:
+                values[parts[1]] = float(parts[0])
+        missing = sorted(set(_STC_KEYS) - set(values))
+        if missing:
+            raise DeckError(f"StC file {str(path)!r} lacks {missing}")
+        out.append([values[k] for k in _STC_KEYS])
+    return np.array(out, dtype=float)
+
+
+def read_deck(deck_dir=None):
+    """Read the parts of an OpenFAST deck the surrogate needs, with ``openfast_io``.
+
+    Parameters
+    ----------
+    deck_dir : str or path-like, optional
+        Deck folder (one ``.fst``); ``None`` = rosco's IEA-15-240-RWT-UMaineSemi deck.
+
+    Returns
+    -------
+    dict
+        ``fst``, ``elastodyn``, ``tower``, ``blade``, ``hydrodyn``, ``seastate`` (the
+        openfast_io dictionaries), ``moordyn_file`` and ``deck_dir`` (paths).
+
+    Raises
+    ------
+    DeckError
+        If the deck has no ElastoDyn, HydroDyn (potential flow) or MoorDyn file, or a file
+        cannot be parsed.
+    """
+    from openfast_io.FAST_reader import InputReader_OpenFAST
+
+    fst_path = deck_file(deck_dir)
+    folder = fst_path.parent
+    reader = InputReader_OpenFAST()
+    reader.FAST_InputFile = fst_path.name
+    reader.FAST_directory = str(folder)
+    current = fst_path  # the file being read, named in the error
+    try:
+        reader.read_MainInput()
+        fst = reader.fst_vt["Fst"]
+        for key in ("EDFile", "HydroFile", "SeaStFile", "MooringFile"):
+            if str(fst.get(key, "unused")).strip('"') in ("unused", "none", ""):
+                raise DeckError(f"{fst_path}: {key} is unused; the surrogate needs it")
+        if int(fst.get("CompMooring", 0)) != 3:
+            raise DeckError(
+                f"{fst_path}: CompMooring = {fst.get('CompMooring')!r}; the surrogate needs a "
+                "MoorDyn mooring (CompMooring = 3)"
+            )
+        current = Path(folder, fst["EDFile"])
+        reader.read_ElastoDyn(str(current))
+        ed = reader.fst_vt["ElastoDyn"]
+        ed_dir = current.parent
+        current = Path(ed_dir, ed["TwrFile"])
+        reader.read_ElastoDynTower(str(current))
+        current = Path(ed_dir, ed["BldFile1"])
+        reader.read_ElastoDynBlade(str(current))
+        current = Path(folder, fst["HydroFile"])
+        reader.read_HydroDyn(str(current))
+        current = Path(folder, fst["SeaStFile"])
+        reader.read_SeaState(str(current))
+    except DeckError:
+        raise
+    except (OSError, ValueError, IndexError, KeyError, TypeError) as err:
+        raise DeckError(
+            f"{current}: truncated or malformed deck file, openfast_io cannot read it "
+            f"({type(err).__name__}: {err}) (deck {fst_path})"
+        ) from err
+    blade = reader.fst_vt["ElastoDynBlade"]
+    return {
+        "deck_dir": folder,
+        "fst": fst,
+        "elastodyn": ed,
+        "tower": reader.fst_vt["ElastoDynTower"],
+        "blade": blade[0] if isinstance(blade, list) else blade,
+        "hydrodyn": reader.fst_vt["HydroDyn"],
+        "seastate": reader.fst_vt["SeaState"],
+        "moordyn_file": Path(folder, fst["MooringFile"]),
+    }

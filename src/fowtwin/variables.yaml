@@ -140,3 +140,89 @@ wave: {units: "1", long_name: "index of a zero up-crossing wave"}
 comparison: {units: "1", long_name: "controller comparison dA1/dA2, e.g. fssc/cssc"}
 Te: {units: s, long_name: "wave period the TMDs are tuned to (zero up-crossing T1/3)"}
 zeta: {units: "1", long_name: "TMD damping ratio (eq. 9)"}
+
+# --- surrogate model (fowtwin.model.build; results/model/surrogate.nc) ----------------------
+# Unit convention of the hull quantities on `dof` = (surge, heave, pitch), whose coordinates
+# are in m, m and rad. CF has no unit for a quantity that mixes translations and rotations, so:
+# - on `dof` alone, `units` is "<translation>; <rotation>": the unit of the surge and heave
+#   entries, then of the pitch entry (e.g. equilibrium "m; rad");
+# - on (`dof`, `dof2`), `units` is "<tt>; <tr>; <rt>; <rr>": the unit of the entries whose row
+#   and column are translation-translation, translation-rotation, rotation-translation and
+#   rotation-rotation (row = force or moment, column = motion). Each part is CF-parsable.
+wamit_omega: {units: rad s-1, long_name: WAMIT radiation frequency}
+excitation_omega: {units: rad s-1, long_name: WAMIT excitation frequency}
+qtf_omega1: {units: rad s-1, long_name: QTF first frequency}
+qtf_omega2: {units: rad s-1, long_name: QTF second frequency}
+rad_state: {units: "1", long_name: radiation state index}
+rad_state2: {units: "1", long_name: radiation state index}
+mass_matrix: {units: "kg; kg m; kg m; kg m2", long_name: rigid-body mass matrix about the PRP (TMDs locked)}
+added_mass_inf: {units: "kg; kg m; kg m; kg m2", long_name: infinite-frequency added mass}
+added_mass_zero: {units: "kg; kg m; kg m; kg m2", long_name: zero-frequency added mass}
+hydrostatic_stiffness: {units: "N m-1; N rad-1; N; N m rad-1", long_name: WAMIT hydrostatic restoring}
+gravity_stiffness: {units: "N m-1; N rad-1; N; N m rad-1", long_name: gravity restoring -g sum(m z)}
+mooring_stiffness: {units: "N m-1; N rad-1; N; N m rad-1", long_name: MoorPy mooring stiffness at equilibrium}
+additional_stiffness: {units: "N m-1; N rad-1; N; N m rad-1", long_name: HydroDyn AddCLin}
+restoring_stiffness: {units: "N m-1; N rad-1; N; N m rad-1", long_name: total linear restoring of the hull}
+linear_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: HydroDyn AddBLin}
+quadratic_damping: {units: "N s2 m-2; N s2 rad-2; N s2 m-1; N m s2 rad-2", long_name: HydroDyn AddBQuad}
+mooring_added_mass: {units: "kg; kg m; kg m; kg m2", long_name: mooring-line added inertia}
+mooring_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: mooring-line linear damping}
+radiation_fit_error: {units: "1", long_name: max error of the radiation fit in band}
+added_mass: {units: "kg; kg m; kg m; kg m2", long_name: WAMIT added mass A(w)}
+radiation_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: WAMIT radiation damping B(w)}
+excitation_re: {units: "N m-1; N", long_name: "first-order excitation per unit amplitude, real part"}
+excitation_im: {units: "N m-1; N", long_name: "first-order excitation per unit amplitude, imaginary part"}
+qtf_re: {units: "N m-2; N m-1", long_name: "difference-frequency QTF, real part"}
+qtf_im: {units: "N m-2; N m-1", long_name: "difference-frequency QTF, imaginary part"}
+radiation_A: {units: s-1, long_name: radiation memory state matrix}
+radiation_B: {units: "1", long_name: "radiation memory input matrix (the states integrate the hull velocities: m or rad)"}
+radiation_C: {units: "N m-1; N rad-1; N; N m rad-1", long_name: radiation memory output matrix}
+equilibrium: {units: "m; rad", long_name: "static equilibrium (surge, heave, pitch)"}
+equilibrium_tension: {units: N, long_name: fairlead tension at rest}
+natural_period_quasistatic: {units: s, long_name: "natural period, TMDs locked, no line dynamics"}
+mooring_fit_residual: {units: "1", long_name: rms residual of the MoorDyn harmonic fit}
+mooring_forcing_period: {units: s, long_name: period of the MoorDyn forced-motion run}
+natural_period_locked: {units: s, long_name: "natural period, TMDs locked"}
+tmd_x: {units: m, long_name: TMD x position}
+tmd_y: {units: m, long_name: TMD y position}
+tmd_z: {units: m, long_name: TMD z position}
+tmd_mass: {units: kg, long_name: TMD mass}
+total_mass: {units: kg, long_name: total mass of the ElastoDyn model}
+first_moment_x: {units: kg m, long_name: sum(m x) of all masses}
+first_moment_z: {units: kg m, long_name: sum(m z) of all masses}
+buoyancy: {units: N, long_name: buoyancy rho g V0 at rest}
+weight: {units: N, long_name: total weight}
+mooring_vertical_force: {units: N, long_name: mooring vertical force at rest}
+water_density: {units: kg m-3, long_name: water density WtrDens}
+gravity: {units: m s-2, long_name: gravity of the deck}
+water_depth: {units: m, long_name: water depth WtrDpth}
+tower_base_height: {units: m, long_name: TowerBsHt}
+twr_S: {units: kg m, long_name: sum m (z - z_base) above the tower base}
+twr_Sx: {units: kg m, long_name: sum m x above the tower base}
+twr_J: {units: kg m2, long_name: sum m ((z - z_base) z + x^2) above the tower base}
+diff_cutoff_high: {units: rad s-1, long_name: upper difference-frequency cut-off WvHiCOffD}
+diff_cutoff_low: {units: rad s-1, long_name: lower difference-frequency cut-off WvLowCOffD}
+optionA_PtfmMass: {units: kg, long_name: ElastoDyn PtfmMass with the TMD mass removed}
+optionA_PtfmCMxt: {units: m, long_name: ElastoDyn PtfmCMxt with the TMD mass removed}
+optionA_PtfmCMzt: {units: m, long_name: ElastoDyn PtfmCMzt with the TMD mass removed}
+optionA_PtfmRIner: {units: kg m2, long_name: ElastoDyn PtfmRIner with the TMD mass removed}
+optionA_PtfmPIner: {units: kg m2, long_name: ElastoDyn PtfmPIner with the TMD mass removed}
+optionA_PtfmYIner: {units: kg m2, long_name: ElastoDyn PtfmYIner with the TMD mass removed}
+part_mass_platform: {units: kg, long_name: mass of the platform}
+part_x_platform: {units: m, long_name: x of the platform CM}
+part_z_platform: {units: m, long_name: z of the platform CM}
+part_mass_tower: {units: kg, long_name: mass of the tower}
+part_x_tower: {units: m, long_name: x of the tower CM}
+part_z_tower: {units: m, long_name: z of the tower CM}
+part_mass_yaw_bearing: {units: kg, long_name: mass of the yaw_bearing}
+part_x_yaw_bearing: {units: m, long_name: x of the yaw_bearing CM}
+part_z_yaw_bearing: {units: m, long_name: z of the yaw_bearing CM}
+part_mass_nacelle: {units: kg, long_name: mass of the nacelle}
+part_x_nacelle: {units: m, long_name: x of the nacelle CM}
+part_z_nacelle: {units: m, long_name: z of the nacelle CM}
+part_mass_hub: {units: kg, long_name: mass of the hub}
+part_x_hub: {units: m, long_name: x of the hub CM}
+part_z_hub: {units: m, long_name: z of the hub CM}
+part_mass_blades: {units: kg, long_name: mass of the blades}
+part_x_blades: {units: m, long_name: x of the blades CM}
+part_z_blades: {units: m, long_name: z of the blades CM}

@@ -1,0 +1,288 @@
+"""Mooring of the hull: MoorPy statics, the static equilibrium and MoorDyn line dynamics.
+
+* :func:`mooring_system` loads the deck's MoorDyn file into MoorPy with the ``Vessel``
+  points on one body at the PRP; :func:`mooring_stiffness` and :func:`fairlead_tensions`
+  linearise it and read the tensions at a hull pose;
+* :func:`static_equilibrium` balances weight, buoyancy, hydrostatics and the nonlinear
+  mooring (Newton with the linearised restoring);
+* :func:`identify_mooring_dynamics` identifies the mooring-line inertia and damping from
+  forced harmonic fairlead motion in MoorDyn.
+
+References
+----------
+.. [1] M. Hall et al., MoorPy, a quasi-static mooring analysis library in Python, NREL,
+   https://github.com/NREL/MoorPy.
+.. [2] M. Hall and A. Goupee, "Validation of a lumped-mass mooring line model with DeepCwind
+   semisubmersible model test data", Ocean Engineering 104, pp. 590-603, 2015,
+   doi:10.1016/j.oceaneng.2015.05.035 (MoorDyn).
+.. [3] C. Allen et al., "Definition of the UMaine VolturnUS-S Reference Platform Developed for
+   the IEA Wind 15-Megawatt Offshore Reference Wind Turbine", NREL/TP-5000-76773, 2020.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from fowtwin.errors import DeckError
+from fowtwin.model import HULL_INDEX
+
+__all__ = [
+    "fairlead_tensions",
+    "identify_mooring_dynamics",
+    "mooring_state",
+    "mooring_stiffness",
+    "mooring_system",
+    "static_equilibrium",
+]
+
+
+def mooring_system(moordyn_file, depth):
+    """A MoorPy system of a MoorDyn file with its ``Vessel`` points on one coupled body.
+
+    Parameters
+    ----------
+    moordyn_file : path-like
+        MoorDyn input file of the deck.
+    depth : float
+        Water depth [m].
+
+    Returns
+    -------
+    moorpy.System
+        Initialised system; ``system.bodyList[0]`` is the platform at the PRP.
+    """
+    import contextlib
+    import io
+
+    import moorpy
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        ms = moorpy.System(file=str(moordyn_file), depth=float(depth))
+        body = ms.addBody(-1, np.zeros(6))
+        n_vessel = 0
+        for p in ms.pointList:
+            if p.type == -1:
+                rel = np.array(p.r, float)
+                p.type = 1
+                body.attachPoint(p.number, rel)
+                n_vessel += 1
+        if n_vessel == 0:
+            raise DeckError(
+                f"{moordyn_file}: no Vessel points to attach to the platform"
+            )
+        ms.initialize()
+    return ms
+
+
+def mooring_state(ms, q):
+    """Mooring force (surge, heave, pitch) and fairlead tensions at hull pose q."""
+    body = ms.bodyList[0]
+    body.setPosition([q[0], 0.0, q[1], 0.0, q[2], 0.0])
+    ms.solveEquilibrium()
+    f = body.getForces(lines_only=True)
+    tension = np.array([line.TB for line in ms.lineList])
+    return f[list(HULL_INDEX)], tension
+
+
+def fairlead_tensions(ms, q):
+    """Fairlead tensions [N] of every mooring line at hull pose q = (surge, heave, pitch)."""
+    return mooring_state(ms, q)[1]
+
+
+def mooring_stiffness(ms, q):
+    """Linearised mooring stiffness (3x3, surge/heave/pitch) from MoorPy at pose q."""
+    mooring_state(ms, q)
+    k = ms.getCoupledStiffnessA(lines_only=True)
+    return k[np.ix_(HULL_INDEX, HULL_INDEX)]
+
+
+def static_equilibrium(
+    ms, *, c_hst, buoyancy, weight, first_moment_x, first_moment_z, g, fixed_surge=None
+):
+    """Static pose of the hull under weight, buoyancy, hydrostatics and nonlinear mooring.
+
+    Parameters
+    ----------
+    ms : moorpy.System
+        From :func:`mooring_system`.
+    c_hst : array (3, 3)
+        Linear hydrostatic restoring (surge, heave, pitch). [SI]
+    buoyancy, weight : float
+        ``rho g V0`` and the total weight ``M g``. [N]
+    first_moment_x, first_moment_z : float
+        ``sum(m x)`` and ``sum(m z)`` of all masses. [kg m]
+    g : float
+        Gravity [m s-2].
+    fixed_surge : float, optional
+        Hold surge at this offset (mooring offset test) and balance heave and pitch. [m]
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        (surge [m], heave [m], pitch [rad]).
+    """
+
+    def residual(q):
+        f_moor, _ = mooring_state(ms, q)
+        f_hst = -c_hst @ q
+        th = q[2]
+        grav_m = g * (first_moment_x * np.cos(th) + first_moment_z * np.sin(th))
+        return np.array(
+            [
+                f_moor[0] + f_hst[0],
+                buoyancy - weight + f_moor[1] + f_hst[1],
+                f_moor[2] + f_hst[2] + grav_m,
+            ]
+        )
+
+    free = [0, 1, 2] if fixed_surge is None else [1, 2]
+    q = np.zeros(3) if fixed_surge is None else np.array([fixed_surge, 0.0, 0.0])
+    c_grav = np.diag([0.0, 0.0, -g * first_moment_z])
+    for _ in range(50):  # Newton with the linearised restoring as Jacobian
+        r = residual(q)
+        jac = c_hst + c_grav + mooring_stiffness(ms, q)
+        step = np.linalg.solve(jac[np.ix_(free, free)], r[free])
+        q[free] += step
+        if np.all(np.abs(step) < np.array([1e-9, 1e-9, 1e-11])[free]):
+            break
+    if np.max((np.abs(residual(q)) / np.array([1e4, 1e5, 1e6]))[free]) > 1.0:
+        raise DeckError(f"static equilibrium did not converge (pose {q})")
+    return q
+
+
+def _vessel_points(moordyn_file):
+    """Body-fixed positions of the ``Vessel`` points of a MoorDyn file, in file order."""
+    pts, in_points = [], False
+    for line in (
+        Path(moordyn_file).read_text(encoding="utf-8", errors="replace").splitlines()
+    ):
+        up = line.strip().upper()
+        if up.startswith("---"):
+            in_points = "POINT" in up or "CONNECTION" in up or "NODE" in up
+            continue
+        parts = line.split()
+        if in_points and len(parts) >= 5 and parts[1].lower() in ("vessel", "coupled"):
+            pts.append([float(parts[2]), float(parts[3]), float(parts[4])])
+    if not pts:
+        raise DeckError(f"{moordyn_file}: no Vessel points")
+    return np.array(pts)
+
+
+def identify_mooring_dynamics(
+    moordyn_file, *, q0, k_static, periods, amplitudes, cycles=3, dt=0.05
+):
+    """Mooring-line inertia and damping from forced harmonic fairlead motion in MoorDyn.
+
+    For each hull DOF j the fairleads follow ``q = q0 + e_j A_j sin(w_j t)`` (one ramped cycle,
+    then ``cycles`` analysed cycles) and the hull force of the lines is fitted by
+    ``F = F0 + a sin + b cos``. With ``F = -(K q + B q' + M q'')`` per unit motion:
+    ``M_ij = (K_ij + a_i / A_j) / w_j^2`` (``K`` = the quasi-static MoorPy stiffness, so M
+    also absorbs any MoorDyn-MoorPy stiffness difference) and ``B_ij = -b_i / (w_j A_j)``.
+
+    Parameters
+    ----------
+    moordyn_file : path-like
+        The deck's MoorDyn input (run by the ``moordyn`` package in a temporary folder).
+    q0 : array (3,)
+        Mean hull pose (surge [m], heave [m], pitch [rad]).
+    k_static : array (3, 3)
+        Quasi-static mooring stiffness at q0 [SI].
+    periods, amplitudes : array (3,)
+        Forcing period [s] and amplitude [m, m, rad] per DOF.
+    cycles : int
+        Analysed cycles per run.
+    dt : float
+        Coupling step [s] (MoorDyn sub-steps with its own dtM).
+
+    Returns
+    -------
+    dict
+        ``added_mass`` and ``damping`` (3, 3, symmetrised) [SI], ``residual`` (3,) (rms of the
+        fit residual over the force amplitude of the forced DOF) [-].
+    """
+    import shutil
+    import tempfile
+
+    import moordyn
+
+    fair = _vessel_points(moordyn_file)
+    added = np.zeros((3, 3))
+    damp = np.zeros((3, 3))
+    resid = np.zeros(3)
+    with tempfile.TemporaryDirectory(prefix="fowtwin-moordyn-") as tmp:
+        inp = Path(tmp) / "mooring.dat"
+        shutil.copy(moordyn_file, inp)
+        for j in range(3):
+            w = 2 * np.pi / float(periods[j])
+            amp = float(amplitudes[j])
+            t = np.arange(0.0, (cycles + 1) * float(periods[j]) + dt / 2, dt)
+            ramp = np.where(
+                t < periods[j], 0.5 * (1 - np.cos(np.pi * t / periods[j])), 1.0
+            )
+            dramp = np.where(
+                t < periods[j],
+                0.5 * np.pi / periods[j] * np.sin(np.pi * t / periods[j]),
+                0.0,
+            )
+            s, c = np.sin(w * t), np.cos(w * t)
+            q = np.tile(np.asarray(q0, float), (t.size, 1))
+            v = np.zeros((t.size, 3))
+            q[:, j] += amp * ramp * s
+            v[:, j] = amp * (ramp * w * c + dramp * s)
+            force = _run_moordyn(moordyn, inp, fair, q, v, t, dt)
+            sel = t >= periods[j] - 1e-9
+            basis = np.stack([np.ones(sel.sum()), s[sel], c[sel]], axis=1)
+            coef, *_ = np.linalg.lstsq(basis, force[sel], rcond=None)
+            fit = basis @ coef
+            a, b = coef[1], coef[2]
+            added[:, j] = (k_static[:, j] + a / amp) / w**2
+            damp[:, j] = -b / (w * amp)
+            scale = np.hypot(a[j], b[j])
+            resid[j] = float(np.sqrt(np.mean((force[sel, j] - fit[:, j]) ** 2)) / scale)
+    return {
+        "added_mass": 0.5 * (added + added.T),
+        "damping": 0.5 * (damp + damp.T),
+        "residual": resid,
+    }
+
+
+def _run_moordyn(moordyn, inp, fair, q, v, t, dt):
+    """Hull force (surge, heave, pitch about the moving PRP) of MoorDyn under rigid motion."""
+    import os
+
+    def fairleads(qq, vv):
+        x = fair[:, 0] + qq[0] + fair[:, 2] * qq[2]
+        z = fair[:, 2] + qq[1] - fair[:, 0] * qq[2]
+        vx = np.full(len(fair), vv[0]) + fair[:, 2] * vv[2]
+        vz = np.full(len(fair), vv[1]) - fair[:, 0] * vv[2]
+        pos = np.stack([x, fair[:, 1], z], axis=1)
+        vel = np.stack([vx, np.zeros(len(fair)), vz], axis=1)
+        return pos, vel
+
+    out = np.zeros((t.size, 3))
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    saved = os.dup(1)
+    os.dup2(devnull, 1)  # MoorDyn prints every step to stdout
+    try:
+        system = moordyn.Create(str(inp))
+        pos, vel = fairleads(q[0], v[0])
+        if moordyn.Init(system, pos.ravel().tolist(), vel.ravel().tolist()) != 0:
+            raise DeckError(f"MoorDyn failed to initialise {inp}")
+        for k in range(t.size):
+            pos, vel = fairleads(q[k], v[k])
+            f = np.asarray(
+                moordyn.Step(
+                    system, pos.ravel().tolist(), vel.ravel().tolist(), t[k], dt
+                )
+            ).reshape(-1, 3)
+            rx = pos[:, 0] - q[k, 0]
+            rz = pos[:, 2] - q[k, 1]
+            out[k] = [f[:, 0].sum(), f[:, 2].sum(), (rz * f[:, 0] - rx * f[:, 2]).sum()]
+        moordyn.Close(system)
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+        os.close(devnull)
+    return out
