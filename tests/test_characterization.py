@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 import scipy.signal
-from _surrogate_model import built_model
+import yaml
+from _surrogate_model import CONFIG, built_model
 
 from fowtwin import characterization as ch
 from fowtwin import tmd
@@ -73,15 +74,17 @@ def test_sid_recovers_known_stiffness_and_damping():
     ds = built_model()
     sid = ch.tmd_system_identification(
         ds,
-        periods=[8.0, 20.0],
-        zeta=0.05,
-        duration=600.0,
-        dt=0.05,
-        force_rms=5e4,
-        band=(0.01, 1.0),
-        repeats=2,
-        hull="fixed",
-        seed=1,
+        ch.SIDSettings(
+            periods=[8.0, 20.0],
+            zeta=0.05,
+            duration=600.0,
+            dt=0.05,
+            force_rms=5e4,
+            band=(0.01, 1.0),
+            repeats=2,
+            hull="fixed",
+            seed=1,
+        ),
     )
     np.testing.assert_allclose(
         sid.stiffness_identified, sid.stiffness_setpoint, rtol=0.01
@@ -99,15 +102,17 @@ def test_sid_on_the_floating_hull_shifts_frequency_up():
     ds = built_model()
     sid = ch.tmd_system_identification(
         ds,
-        periods=[8.0, 12.0],
-        zeta=0.05,
-        duration=600.0,
-        dt=0.05,
-        force_rms=5e4,
-        band=(0.01, 1.0),
-        repeats=3,
-        hull="free",
-        seed=2,
+        ch.SIDSettings(
+            periods=[8.0, 12.0],
+            zeta=0.05,
+            duration=600.0,
+            dt=0.05,
+            force_rms=5e4,
+            band=(0.01, 1.0),
+            repeats=3,
+            hull="free",
+            seed=2,
+        ),
     )
     ratio = (sid.frequency_identified / sid.frequency_target).values
     assert np.all(ratio > 1.0) and np.all(ratio < 1.1)
@@ -147,3 +152,15 @@ def test_mooring_offset_test(model):
     np.testing.assert_allclose(t[:, 1], t[:, 2], rtol=1e-9)
     slope = (off.surge_force[2] - off.surge_force[0]).item() / 4.0
     assert -slope == pytest.approx(model.mooring_stiffness[0, 0].item(), rel=0.03)
+
+
+def test_sid_settings_from_the_config():
+    section = yaml.safe_load(CONFIG.read_text())["characterization"]["tmd_sid"]
+    settings = ch.SIDSettings.from_config(section)
+    assert settings.periods == tuple(float(t) for t in section["periods_s"])
+    assert settings.duration == section["duration_s"]
+    assert settings.force_rms == section["force_rms_N"]
+    assert settings.band == tuple(section["band_hz"])
+    assert (settings.hull, settings.seed) == (section["hull"], section["seed"])
+    with pytest.raises(ValueError, match="hull must be"):
+        ch.SIDSettings.from_config({**section, "hull": "wall"})

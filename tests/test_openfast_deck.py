@@ -17,13 +17,12 @@ from fowtwin.engines import (
     constant_schedule,
     make_schedule,
 )
+from fowtwin.deck import read_deck, read_stc_positions
 from fowtwin.engines.openfast_deck import (
     DeckSettings,
-    ballast_without_tmds,
     elevation_file_rows,
     schedule_rows,
     stc_group_index,
-    tmd_positions,
     validate_elevation_file,
     wave_steps,
     write_case_deck,
@@ -31,6 +30,7 @@ from fowtwin.engines.openfast_deck import (
 )
 from fowtwin.errors import DeckError
 from fowtwin.io import read_dataset, write_dataset
+from fowtwin.model.mass import ballast_without_tmds
 
 MASS = 686000.0
 
@@ -96,17 +96,17 @@ def test_stc_group_index_is_v5_layout():
     assert stc_group_index() == [2809, 2812, 2834, 2837, 2859, 2862]
 
 
-def test_tmd_positions_are_the_outer_column_centres():
+def test_stc_positions_are_the_outer_column_centres():
     # VolturnUS-S outer columns at radius 51.75 m, 10 m below SWL (surrogate-design note §6)
     expect = [[-51.75, 0.0, -10.0], [25.875, 44.8168, -10.0], [25.875, -44.8168, -10.0]]
-    np.testing.assert_allclose(tmd_positions(), expect, atol=1e-4)
+    np.testing.assert_allclose(read_stc_positions(), expect, atol=1e-4)
 
 
 def test_ballast_keeps_the_deck_mass_properties():
     base = dict(
         mass=1.7838e7, cm=(0.0, 0.0, -14.4), inertia=(1.2507e10, 1.2507e10, 2.3667e10)
     )
-    positions = tmd_positions()
+    positions = read_stc_positions()
     new = ballast_without_tmds(**base, tmd_mass=MASS, positions=positions)
     # independent reassembly: new platform + three point masses about the old CM
     m = new["PtfmMass"] + 3 * MASS
@@ -135,10 +135,54 @@ def test_ballast_keeps_the_deck_mass_properties():
     assert new["PtfmYIner"] == pytest.approx(1.8156e10, rel=1e-3)
 
 
+_ED_KEYS = ("PtfmMass", "PtfmCMxt", "PtfmCMzt", "PtfmRIner", "PtfmPIner", "PtfmYIner")
+
+
+def test_written_elastodyn_platform_is_the_booking_of_the_deck(scheduled_deck):
+    """The case deck's ElastoDyn platform plus the locked TMDs is the base deck (about the PRP)."""
+    _, _, vt = scheduled_deck
+    new, base = vt["ElastoDyn"], read_deck()["elastodyn"]
+    positions = read_stc_positions()
+    m_new = new["PtfmMass"]
+    c_new = np.array([new["PtfmCMxt"], new["PtfmCMyt"], new["PtfmCMzt"]])
+    c_base = np.array([base["PtfmCMxt"], base["PtfmCMyt"], base["PtfmCMzt"]])
+    # total mass and first moments of the locked system are the deck's
+    assert m_new + 3 * MASS == pytest.approx(base["PtfmMass"], rel=1e-12)
+    np.testing.assert_allclose(
+        m_new * c_new + MASS * positions.sum(axis=0),
+        base["PtfmMass"] * c_base,
+        rtol=1e-12,
+        atol=1e-9 * base["PtfmMass"],
+    )
+    # the inertia about the PRP is conserved, axis by axis
+    for k, name in enumerate(("PtfmRIner", "PtfmPIner", "PtfmYIner")):
+        a, b = [j for j in range(3) if j != k]
+        locked = (
+            new[name]
+            + m_new * (c_new[a] ** 2 + c_new[b] ** 2)
+            + MASS * np.sum(positions[:, a] ** 2 + positions[:, b] ** 2)
+        )
+        deck = base[name] + base["PtfmMass"] * (c_base[a] ** 2 + c_base[b] ** 2)
+        assert locked == pytest.approx(deck, rel=1e-12), name
+
+
+def test_written_elastodyn_platform_matches_the_surrogate_model(scheduled_deck):
+    """Both engines book the TMD ballast alike: the deck's values are model.nc's optionA_*."""
+    from _surrogate_model import built_model, config_tmd_mass
+
+    assert config_tmd_mass() == MASS
+    _, _, vt = scheduled_deck
+    ds = built_model()
+    for key in _ED_KEYS:
+        assert vt["ElastoDyn"][key] == pytest.approx(
+            float(ds[f"optionA_{key}"]), rel=1e-12
+        ), key
+
+
 def test_ballast_rejects_tmds_heavier_than_the_platform():
     with pytest.raises(DeckError, match="tmd.mass"):
         ballast_without_tmds(
-            1e6, (0, 0, -14), (1e9, 1e9, 1e9), tmd_mass=5e5, positions=tmd_positions()
+            1e6, (0, 0, -14), (1e9, 1e9, 1e9), tmd_mass=5e5, positions=read_stc_positions()
         )
 
 
@@ -246,7 +290,7 @@ def test_generated_deck_gives_back_every_changed_value(scheduled_deck):
         assert stc["StC_DOF_MODE"] == 1 and stc["StC_Z_DOF"] and not stc["StC_X_DOF"]
         assert stc["StC_Z_M"] == MASS and stc["StC_Omni_M"] == 0
         assert (stc["StC_P_X"], stc["StC_P_Y"], stc["StC_P_Z"]) == tuple(
-            tmd_positions()[i]
+            read_stc_positions()[i]
         )
         assert stc["StC_CMODE"] == 5 and stc["StC_CChan"] == i + 1
         assert stc["StC_Z_PreLd"].strip('"').lower() == "gravity"

@@ -15,6 +15,7 @@ characterization"), run on the surrogate built from the base deck.
 from __future__ import annotations
 
 import logging
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -28,6 +29,7 @@ from fowtwin.model.mooring import fairlead_tensions, mooring_system
 from fowtwin.model.mooring import static_equilibrium as _static_equilibrium
 
 __all__ = [
+    "SIDSettings",
     "calibration_table",
     "cycle_damping",
     "fit_sdof",
@@ -464,36 +466,18 @@ def _sid_record(m, stiffness, damping, tmd_index, force, dt, hull):
     return (cm @ z).real
 
 
-def tmd_system_identification(
-    model,
-    *,
-    periods,
-    zeta,
-    duration,
-    dt,
-    force_rms,
-    band,
-    repeats=3,
-    hull="free",
-    fit_mass=True,
-    seed=0,
-):
-    """Pink-noise system identification of each TMD over stiffness set-points (Table 5).
-
-    For each set-point ``k = (2 pi / T)^2 m`` (eq. 8) with ``c = 2 zeta sqrt(k m)`` (eq. 9),
-    a pink-noise force acts between TMD i and the hull (all TMDs at the set-point, no waves);
-    the force-stroke FRF gives the identified stiffness, damping, natural frequency and
-    damping ratio; per TMD, ``f0 = a k^b`` is fitted to the identified frequencies (eq. 10).
+@dataclass(frozen=True)
+class SIDSettings:
+    """Settings of the TMD pink-noise system identification (config ``characterization.tmd_sid``).
 
     Parameters
     ----------
-    model : path, xarray.Dataset or SurrogateModel
-    periods : sequence of float
+    periods : tuple of float
         Target natural periods of the set-points [s].
     zeta : float
         Damping ratio of the set-points [-].
     duration, dt : float
-        Record length and step [s].
+        Record length (one period of the periodic noise) and step [s].
     force_rms : float
         Standard deviation of the pink-noise force [N].
     band : (float, float)
@@ -511,6 +495,85 @@ def tmd_system_identification(
         Seed of the noise (one generator per set-point, from ``seed``: every TMD gets the
         same excitation signal, so mirror-image TMDs 2 and 3 identify identically).
 
+    Raises
+    ------
+    ValueError
+        For an unknown ``hull``.
+    """
+
+    periods: tuple[float, ...]
+    zeta: float
+    duration: float
+    dt: float
+    force_rms: float
+    band: tuple[float, float]
+    repeats: int = 3
+    hull: str = "free"
+    fit_mass: bool = True
+    seed: int = 0
+
+    def __post_init__(self):
+        if self.hull not in ("free", "fixed"):
+            raise ValueError(f"hull must be 'free' or 'fixed', got {self.hull!r}")
+        object.__setattr__(self, "periods", tuple(float(t) for t in self.periods))
+        object.__setattr__(self, "band", tuple(float(f) for f in self.band))
+
+    @classmethod
+    def from_config(cls, section):
+        """Settings from the config section ``characterization.tmd_sid`` (keys with units)."""
+        p = dict(section)
+        renamed = {
+            "periods": p.pop("periods_s"),
+            "duration": p.pop("duration_s"),
+            "force_rms": p.pop("force_rms_N"),
+            "band": p.pop("band_hz"),
+        }
+        return cls(**renamed, **p)
+
+
+def _identify_setpoint(m, i, j, settings):
+    """Set-point j of TMD i: commanded K, C (eqs 8-9 in fowtwin.tmd) and the SDOF fit."""
+    mt = float(m.m_tmd[i])
+    dt = settings.dt
+    n = int(round(settings.duration / dt))
+    k = float(tmd_rel.stiffness_from_period(settings.periods[j], mt))
+    c = float(tmd_rel.damping_from_ratio(settings.zeta, k, mt))
+    rng = np.random.default_rng([settings.seed, j])  # same signal for every TMD
+    band = settings.band
+    force = pink_noise(n, dt, rms=settings.force_rms, band=band, rng=rng)
+    record = np.tile(force, settings.repeats)
+    stroke = _sid_record(m, k, c, i, record, dt, settings.hull)[-n:]
+    f_t = float(tmd_rel.natural_frequency(k, mt))
+    fb = (max(band[0], 0.4 * f_t), min(band[1], 2.5 * f_t))
+    fit = fit_sdof(force, stroke, dt, band=fb, mass=None if settings.fit_mass else mt)
+    return {
+        "k": k,
+        "c": c,
+        "f_t": f_t,
+        "k_id": fit["stiffness"],
+        "c_id": fit["damping"],
+        "m_id": fit["mass"],
+        "f_id": fit["frequency"],
+        "z_id": fit["zeta"],
+    }
+
+
+def tmd_system_identification(model, settings):
+    """Pink-noise system identification of each TMD over stiffness set-points (Table 5).
+
+    For each set-point, k from its period (:func:`fowtwin.tmd.stiffness_from_period`, eq. 8)
+    and c from the damping ratio (:func:`fowtwin.tmd.damping_from_ratio`, eq. 9), a
+    pink-noise force acts between TMD i and the hull (all TMDs at the set-point, no waves);
+    the force-stroke FRF gives the identified stiffness, damping, natural frequency and
+    damping ratio; per TMD, the calibration of :func:`fowtwin.tmd.calibrated_frequency`
+    (eq. 10) is fitted to the identified frequencies (:func:`fowtwin.tmd.fit_calibration`).
+
+    Parameters
+    ----------
+    model : path, xarray.Dataset or SurrogateModel
+    settings : SIDSettings
+        Set-points, noise and fit settings.
+
     Returns
     -------
     xarray.Dataset
@@ -522,48 +585,21 @@ def tmd_system_identification(
     Raises
     ------
     ValueError
-        For an unknown ``hull`` or a dt that aliases a set-point.
+        For a dt that aliases a set-point.
     """
-    if hull not in ("free", "fixed"):
-        raise ValueError(f"hull must be 'free' or 'fixed', got {hull!r}")
     m = sg.load_model(model)
-    periods = np.asarray(periods, dtype=float)
-    n = int(round(duration / dt))
+    periods = np.asarray(settings.periods, dtype=float)
     n_t = m.m_tmd.size
-    shape = (n_t, periods.size)
-    res = {
-        key: np.zeros(shape)
-        for key in ("k", "c", "f_t", "k_id", "c_id", "m_id", "f_id", "z_id")
-    }
-    for i in range(n_t):
-        mt = float(m.m_tmd[i])
-        for j, period in enumerate(periods):
-            k = float(tmd_rel.stiffness_from_period(period, mt))
-            c = float(tmd_rel.damping_from_ratio(zeta, k, mt))
-            rng = np.random.default_rng([seed, j])  # same signal for every TMD
-            force = pink_noise(n, dt, rms=force_rms, band=band, rng=rng)
-            stroke = _sid_record(m, k, c, i, np.tile(force, repeats), dt, hull)[-n:]
-            f_t = float(tmd_rel.natural_frequency(k, mt))
-            fb = (max(band[0], 0.4 * f_t), min(band[1], 2.5 * f_t))
-            fit = fit_sdof(force, stroke, dt, band=fb, mass=None if fit_mass else mt)
-            for key, v in (
-                ("k", k),
-                ("c", c),
-                ("f_t", f_t),
-                ("k_id", fit["stiffness"]),
-                ("c_id", fit["damping"]),
-                ("m_id", fit["mass"]),
-                ("f_id", fit["frequency"]),
-                ("z_id", fit["zeta"]),
-            ):
-                res[key][i, j] = v
-    cal_a, cal_b = [], []
-    for i in range(n_t):
-        cal = tmd_rel.fit_calibration(res["k"][i], res["f_id"][i])
-        cal_a.append(cal["a"])
-        cal_b.append(cal["b"])
+    fits = [
+        [_identify_setpoint(m, i, j, settings) for j in range(periods.size)]
+        for i in range(n_t)
+    ]
+    res = {key: np.array([[f[key] for f in row] for row in fits]) for key in fits[0][0]}
+    cal = [tmd_rel.fit_calibration(res["k"][i], res["f_id"][i]) for i in range(n_t)]
     dims = ("tmd", "setpoint")
-    logger.info("TMD SID: %d TMDs x %d set-points (hull %s)", n_t, periods.size, hull)
+    logger.info(
+        "TMD SID: %d TMDs x %d set-points (hull %s)", n_t, periods.size, settings.hull
+    )
     return xr.Dataset(
         {
             "stiffness_setpoint": (dims, res["k"]),
@@ -574,8 +610,8 @@ def tmd_system_identification(
             "mass_identified": (dims, res["m_id"]),
             "frequency_identified": (dims, res["f_id"]),
             "zeta_identified": (dims, res["z_id"]),
-            "calibration_a": ("tmd", np.array(cal_a)),
-            "calibration_b": ("tmd", np.array(cal_b)),
+            "calibration_a": ("tmd", np.array([c["a"] for c in cal])),
+            "calibration_b": ("tmd", np.array([c["b"] for c in cal])),
             "period_setpoint": (
                 "setpoint",
                 periods,
@@ -584,9 +620,9 @@ def tmd_system_identification(
         },
         coords={"tmd": np.arange(1, n_t + 1), "setpoint": np.arange(periods.size)},
         attrs={
-            "hull": hull,
-            "zeta_setpoint": float(zeta),
-            "force_rms_N": float(force_rms),
+            "hull": settings.hull,
+            "zeta_setpoint": float(settings.zeta),
+            "force_rms_N": float(settings.force_rms),
             "method": "periodic pink noise, FFT ratio of the last period, LS fit of 1/H",
         },
     )

@@ -15,7 +15,8 @@ the case (time step, duration, wave file, TMD masses, K and C).
 
 TMD mass bookkeeping (surrogate-design note §2, option A): the TMD masses are taken out of the
 platform ballast so that, with the TMDs locked, the system is exactly the base deck
-(:func:`ballast_without_tmds`). The TMD weight then acts on the hull through the StC load
+(:func:`fowtwin.model.mass.ballast_without_tmds`, the booking the surrogate's model uses too).
+The TMD weight then acts on the hull through the StC load
 (``StC_Z_PreLd = "gravity"``).
 """
 
@@ -37,25 +38,29 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from fowtwin.deck import base_deck_dir, deck_file, failing_file, rosco_discon_library
+from fowtwin.deck import (
+    base_deck_dir,
+    deck_file,
+    failing_file,
+    read_stc_positions,
+    rosco_discon_library,
+)
 from fowtwin.engines import CHANNELS, TMDS
 from fowtwin.errors import DeckError
+from fowtwin.model.mass import ballast_without_tmds
 
 __all__ = [
     "DECK_ROOT",
     "STC_GROUP_BASE",
     "STC_GROUP_STRIDE",
     "TEMPLATES_DIR",
-    "DEFAULT_STC_FILES",
     "DeckSettings",
-    "ballast_without_tmds",
     "deck_gravity",
     "elevation_file_rows",
     "output_channels",
     "read_elevation_file",
     "schedule_rows",
     "stc_group_index",
-    "tmd_positions",
     "validate_elevation_file",
     "wave_steps",
     "write_case_deck",
@@ -74,10 +79,6 @@ TEMPLATES_DIR = Path(__file__).resolve().parents[3] / "openfast_templates"
 
 #: Root name of every generated case's files (``case.fst``, ``case.outb``, ...).
 DECK_ROOT = "case"
-
-#: The deck's hull StC files whose at-rest positions place TMDs 1..3 (rosco ships them next
-#: to the UMaineSemi folder; the surrogate reads the same files, surrogate-design note §6).
-DEFAULT_STC_FILES = tuple(f"StC-Force-Col{n}.dat" for n in TMDS)
 
 #: avrSWAP layout of StC control groups in OpenFAST v5.0.0 (``BladedInterface_EX.f90``):
 #: group g occupies records ``STC_GROUP_BASE + STC_GROUP_STRIDE (g - 1) + 1 ... + 25``.
@@ -136,7 +137,7 @@ class DeckSettings:
     tmd_mass : float
         Mass of each hull TMD (taken out of the platform ballast). [kg]
     stc_files : tuple of str or None
-        StC files that give the TMD positions (see :func:`tmd_positions`).
+        StC files that give the TMD positions (see :func:`fowtwin.deck.read_stc_positions`).
     deck_dir : str or None
         Base deck folder; ``None`` = rosco's IEA-15-240-RWT-UMaineSemi deck.
     templates_dir : str or None
@@ -217,137 +218,6 @@ def stc_group_index(groups=TMDS):
         base = STC_GROUP_BASE + STC_GROUP_STRIDE * (int(g) - 1)
         out += [base + _STIFFNESS_Z, base + _DAMPING_Z]
     return out
-
-
-def ballast_without_tmds(
-    mass, cm, inertia, *, tmd_mass, positions, products=(0.0, 0.0, 0.0)
-):
-    """Platform mass properties with the TMD masses taken out of the ballast.
-
-    The platform plus the (locked) TMDs keeps the base deck's mass, centre of mass and inertia,
-    so the TMD-equipped model with rigid TMDs equals the deck (surrogate-design note §2,
-    option A).
-
-    Parameters
-    ----------
-    mass : float
-        Base-deck platform mass ``PtfmMass``. [kg]
-    cm : array-like, shape (3,)
-        Platform centre of mass ``PtfmCMxt, PtfmCMyt, PtfmCMzt``. [m]
-    inertia : array-like, shape (3,)
-        ``PtfmRIner, PtfmPIner, PtfmYIner`` about the platform CM. [kg m2]
-    tmd_mass : float
-        Mass of each TMD. [kg]
-    positions : array-like, shape (n, 3)
-        At-rest TMD positions from the platform reference point. [m]
-    products : array-like, shape (3,)
-        ``PtfmXYIner, PtfmYZIner, PtfmXZIner`` of the deck. [kg m2]
-
-    Returns
-    -------
-    dict
-        ``PtfmMass`` [kg], ``PtfmCMxt/yt/zt`` [m], ``PtfmRIner/PIner/YIner`` [kg m2].
-
-    Raises
-    ------
-    DeckError
-        If the TMDs weigh as much as the platform, or the layout would change the platform's
-        products of inertia (ElastoDyn's cross terms are then no longer exact).
-
-    Notes
-    -----
-    With total TMD mass m_T = n m and the new platform mass M' = M - m_T, the new centre of
-    mass is c' = (M c - m sum p_i)/M'. The inertia about the new CM follows from the parallel
-    axis theorem: I'_xx = I_xx - m sum[(y_i-y_c)^2 + (z_i-z_c)^2] - M'[(y'-y_c)^2 + (z'-z_c)^2],
-    and likewise for yy and zz.
-    """
-    p = np.asarray(positions, dtype=float)
-    c = np.asarray(cm, dtype=float)
-    i_base = np.asarray(inertia, dtype=float)
-    m_total = tmd_mass * len(p)
-    m_new = mass - m_total
-    if not m_new > 0:
-        raise DeckError(
-            f"TMD masses ({len(p)} x {tmd_mass} kg) are not lighter than the platform "
-            f"({mass} kg); reduce tmd.mass"
-        )
-    c_new = (mass * c - tmd_mass * p.sum(axis=0)) / m_new
-    d_tmd = p - c  # TMD offsets from the old CM
-    d_new = c_new - c
-    out = {"PtfmMass": m_new}
-    for k, axis in enumerate("xyz"):
-        out[f"PtfmCM{axis}t"] = float(c_new[k])
-    for k, name in enumerate(("PtfmRIner", "PtfmPIner", "PtfmYIner")):
-        a, b = [j for j in range(3) if j != k]
-        tmd_part = tmd_mass * np.sum(d_tmd[:, a] ** 2 + d_tmd[:, b] ** 2)
-        shift = m_new * (d_new[a] ** 2 + d_new[b] ** 2)
-        out[name] = float(i_base[k] - tmd_part - shift)
-        if not out[name] > 0:
-            raise DeckError(
-                f"{name} would become {out[name]:.4g} kg m2 after removing the TMDs"
-            )
-    for (a, b), base in zip(((0, 1), (1, 2), (0, 2)), products, strict=True):
-        change = (
-            tmd_mass * np.sum(d_tmd[:, a] * d_tmd[:, b]) + m_new * d_new[a] * d_new[b]
-        )
-        if abs(change) > 1e-9 * max(abs(i_base).max(), 1.0):
-            raise DeckError(
-                "the TMD layout changes the platform products of inertia (ElastoDyn cross "
-                f"terms, base {base}); only layouts symmetric about the CM are supported"
-            )
-    return out
-
-
-def tmd_positions(stc_files=None, deck_dir=None):
-    """At-rest positions of the hull TMDs, read from StC input files.
-
-    Parameters
-    ----------
-    stc_files : sequence of path-like, optional
-        One StC file per TMD (``StC_P_X/Y/Z`` are read). ``None`` = the deck's
-        ``StC-Force-Col{1,2,3}.dat`` in the deck folder or its parent (the three outer column
-        centres, 10 m below the still-water line).
-    deck_dir : str, optional
-        Base deck folder (``None`` = rosco's deck).
-
-    Returns
-    -------
-    numpy.ndarray, shape (3, 3)
-        x, y, z of TMDs 1..3 from the platform reference point. [m]
-
-    Raises
-    ------
-    DeckError
-        If the files are missing, not one per TMD, or lack a position key.
-    """
-    if stc_files is None:
-        folder = base_deck_dir(deck_dir)
-        for base in (folder, folder.parent):
-            files = [base / name for name in DEFAULT_STC_FILES]
-            if all(f.is_file() for f in files):
-                break
-        else:
-            raise DeckError(
-                f"no {list(DEFAULT_STC_FILES)} next to the deck {folder}; set tmd.stc_files"
-            )
-    else:
-        files = [Path(f) for f in stc_files]
-    if len(files) != len(TMDS):
-        raise DeckError(f"need one StC file per TMD ({len(TMDS)}), got {len(files)}")
-    out = []
-    for path in files:
-        if not path.is_file():
-            raise DeckError(f"StC file {str(path)!r} does not exist")
-        values = {}
-        for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
-            parts = line.split()
-            if len(parts) >= 2 and parts[1] in ("StC_P_X", "StC_P_Y", "StC_P_Z"):
-                values[parts[1]] = float(parts[0])
-        missing = sorted({"StC_P_X", "StC_P_Y", "StC_P_Z"} - set(values))
-        if missing:
-            raise DeckError(f"StC file {str(path)!r} lacks {missing}")
-        out.append([values["StC_P_X"], values["StC_P_Y"], values["StC_P_Z"]])
-    return np.array(out)
 
 
 def _psf(n):
@@ -795,7 +665,7 @@ def write_case_deck(case, case_dir, settings=None):
     vt["HydroDyn"]["PotFile"] = [f"HydroData/{p.name}" for p in pot]
 
     # ballast: the TMD masses come out of the platform (option A)
-    positions = tmd_positions(settings.stc_files, settings.deck_dir)
+    positions = read_stc_positions(settings.stc_files, settings.deck_dir)
     ed = vt["ElastoDyn"]
     ed.update(
         ballast_without_tmds(
