@@ -80,8 +80,17 @@ def test_option_a_values_are_the_shared_ballast_booking(deck, ds):
         tmd_mass=float(ds.tmd_mass[0]),
         positions=pos,
     )
-    for key in ("PtfmMass", "PtfmCMxt", "PtfmCMzt", "PtfmRIner", "PtfmPIner", "PtfmYIner"):
-        assert float(ds[f"optionA_{key}"]) == pytest.approx(booking[key], rel=1e-12, abs=1e-9)
+    for key in (
+        "PtfmMass",
+        "PtfmCMxt",
+        "PtfmCMzt",
+        "PtfmRIner",
+        "PtfmPIner",
+        "PtfmYIner",
+    ):
+        assert float(ds[f"optionA_{key}"]) == pytest.approx(
+            booking[key], rel=1e-12, abs=1e-9
+        )
 
 
 def test_model_tmd_mass_comes_from_the_caller(ds):

@@ -10,6 +10,7 @@ import xarray as xr
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from fowtwin.deck import read_deck, read_stc_positions
 from fowtwin.engines import (
     Case,
     case_from_dataset,
@@ -17,7 +18,6 @@ from fowtwin.engines import (
     constant_schedule,
     make_schedule,
 )
-from fowtwin.deck import read_deck, read_stc_positions
 from fowtwin.engines.openfast_deck import (
     DeckSettings,
     elevation_file_rows,
@@ -182,7 +182,11 @@ def test_written_elastodyn_platform_matches_the_surrogate_model(scheduled_deck):
 def test_ballast_rejects_tmds_heavier_than_the_platform():
     with pytest.raises(DeckError, match="tmd.mass"):
         ballast_without_tmds(
-            1e6, (0, 0, -14), (1e9, 1e9, 1e9), tmd_mass=5e5, positions=read_stc_positions()
+            1e6,
+            (0, 0, -14),
+            (1e9, 1e9, 1e9),
+            tmd_mass=5e5,
+            positions=read_stc_positions(),
         )
 
 

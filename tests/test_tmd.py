@@ -57,7 +57,9 @@ def test_ideal_calibration_is_eq8():
     cal = tmd.ideal_calibration(686000.0)
     f0 = np.array([1 / 8.0, 1 / 13.0])
     k = tmd.stiffness_command(f0, [cal["a"]] * 3, [cal["b"]] * 3)
-    np.testing.assert_allclose(k, ((2 * np.pi * f0) ** 2 * 686000.0)[:, None] * np.ones(3))
+    np.testing.assert_allclose(
+        k, ((2 * np.pi * f0) ** 2 * 686000.0)[:, None] * np.ones(3)
+    )
 
 
 def test_stiffness_command_inverts_calibration():

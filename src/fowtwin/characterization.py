@@ -22,8 +22,8 @@ import pandas as pd
 import xarray as xr
 
 from fowtwin import tmd as tmd_rel
-from fowtwin.engines import surrogate as sg
 from fowtwin.deck import read_deck
+from fowtwin.engines import surrogate as sg
 from fowtwin.model import DOFS
 from fowtwin.model.mooring import fairlead_tensions, mooring_system
 from fowtwin.model.mooring import static_equilibrium as _static_equilibrium

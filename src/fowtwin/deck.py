@@ -220,9 +220,7 @@ def read_stc_positions(stc_files=None, deck_dir=None):
     DeckError
         If the files are missing, not one per TMD, or lack a position key.
     """
-    files = (
-        [Path(f) for f in stc_files] if stc_files else default_stc_files(deck_dir)
-    )
+    files = [Path(f) for f in stc_files] if stc_files else default_stc_files(deck_dir)
     for path in files:
         if not path.is_file():
             raise DeckError(f"StC file {str(path)!r} does not exist")

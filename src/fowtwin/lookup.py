@@ -167,10 +167,10 @@ class PitchObjective:
 
     For each ζ of a population, the three TMDs get K from the block's T_e
     (:func:`fowtwin.tmd.stiffness_from_period`, eq. 8) and C from ζ
-    (:func:`fowtwin.tmd.damping_from_ratio`, eq. 9); the simplified model runs the selected region (ramp-in
-    included) and the fitness is the standard deviation of the chosen channel after the ramp
-    (PtfmPitch by default; a weighted sum of several channels' standard deviations if
-    ``weights`` names more than one).
+    (:func:`fowtwin.tmd.damping_from_ratio`, eq. 9); the simplified model runs the selected
+    region (ramp-in included) and the fitness is the standard deviation of the chosen channel
+    after the ramp (PtfmPitch by default; a weighted sum of several channels' standard
+    deviations if ``weights`` names more than one).
 
     Parameters
     ----------

@@ -243,7 +243,9 @@ def ballast_without_tmds(
     scale = max(max(abs(float(v)) for v in inertia), 1.0)
     for (a, b), base in zip(((0, 1), (1, 2), (0, 2)), products, strict=True):
         change = (
-            mass * c[a] * c[b] - m_t * np.sum(p[:, a] * p[:, b]) - m_new * c_new[a] * c_new[b]
+            mass * c[a] * c[b]
+            - m_t * np.sum(p[:, a] * p[:, b])
+            - m_new * c_new[a] * c_new[b]
         )
         if abs(change) > 1e-9 * scale:
             raise DeckError(
