@@ -138,9 +138,9 @@ def interpolate_zeta(te, table):
     """Damping ratio for estimated periods, interpolated linearly in T_e between the blocks.
 
     The lookup's optimum is a damping *ratio* per block; a schedule combines it with the
-    stiffness it actually commands, C = 2ζ√(K m) (eq. 9), so C matches the table at each
-    block's T_e and ζ stays inside the GA's bounds in between. Outside the table's range the
-    nearest block's ζ is held (no extrapolation).
+    stiffness it actually commands (:func:`fowtwin.tmd.damping_from_ratio`, eq. 9), so C
+    matches the table at each block's T_e and ζ stays inside the GA's bounds in between.
+    Outside the table's range the nearest block's ζ is held (no extrapolation).
 
     Parameters
     ----------

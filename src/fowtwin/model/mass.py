@@ -10,10 +10,10 @@
 
 References
 ----------
-.. [1] E. Gaertner et al., "Definition of the IEA 15-Megawatt Offshore Reference Wind
+.. [1] J. M. Jonkman and M. L. Buhl Jr., "FAST User's Guide", NREL/EL-500-38230, 2005
+   (ElastoDyn's structural model: tower and blade elements, point masses).
+.. [2] E. Gaertner et al., "Definition of the IEA 15-Megawatt Offshore Reference Wind
    Turbine", NREL/TP-5000-75698, 2020.
-.. [2] C. Allen et al., "Definition of the UMaine VolturnUS-S Reference Platform Developed for
-   the IEA Wind 15-Megawatt Offshore Reference Wind Turbine", NREL/TP-5000-76773, 2020.
 """
 
 from __future__ import annotations
