@@ -61,9 +61,9 @@ def cpu_note(n=1):
     return "CPU " + " / ".join(f"{c:.3f}" for c in CPU[-n:]) + " s"
 
 
-def clear_caches():
-    sg._FORCE_CACHE.clear()
-    sg._GRID_CACHE.clear()
+def clear_caches(model):
+    """Forget the wave forces, QTF plans and impedances cached on ``model``."""
+    model._caches.clear()
 
 
 def train(duration, seed=1):
@@ -106,11 +106,10 @@ def main():
         case = Case(elevation=eta, schedule=varying_schedule(3600.0, n_int, rng), dt=dt)
 
         def fresh(case=case):
-            clear_caches()
             sg.simulate(case, model=sg.SurrogateModel(model.ds))
 
         def cold(case=case):
-            clear_caches()
+            clear_caches(model)
             sg.simulate(case, model=model)
 
         def warm(case=case):

@@ -9,6 +9,7 @@ from _surrogate_model import built_model
 from fowtwin import tmd
 from fowtwin.engines import CHANNELS, Case, constant_schedule, make_schedule
 from fowtwin.engines import surrogate as sg
+from fowtwin.engines.surrogate import modal as sg_modal
 
 M_TMD = 686000.0
 
@@ -131,7 +132,7 @@ def test_piecewise_schedule_matches_independent_integrator(linear_model):
     tf, ff = f.time.values, f.values
     zero = np.zeros((3, 3))
     systems = [
-        sg._state_space(linear_model, k, c, zero)
+        sg_modal._state_space(linear_model, k, c, zero)
         for k, c in ((k1, c1), (k2, c2), (k1 * 2, c1))
     ]
     state = np.zeros(systems[0][0].shape[0])
@@ -194,7 +195,7 @@ def test_state_space_poles_match_added_mass_periods(model):
     """Poles of the ERA state space (stiff TMDs) vs det(K - w^2 (M + A(w))) = 0."""
     ds = built_model()
     k = np.full(3, M_TMD * 60.0**2)
-    a, _b = sg._state_space(model, k, np.zeros(3), np.zeros((3, 3)))
+    a, _b = sg_modal._state_space(model, k, np.zeros(3), np.zeros((3, 3)))
     lam, vec = np.linalg.eig(a)
     for d, dof in ((1, "heave"), (2, "pitch")):
         mode = np.argmax(np.abs(vec[d]) * (lam.imag > 0.1))
@@ -308,11 +309,11 @@ def test_modal_stepping_equals_dense_exact_discretisation():
     u = np.cumsum(rng.normal(size=(n, 2)), axis=0) * 0.01 + np.sin(
         0.3 * np.arange(n)[:, None] * dt
     )
-    modal = sg._modal(a, b)
-    pr = sg._propagators([modal], None, dt, n_in=2)[0]
+    modal = sg_modal._modal(a, b)
+    pr = sg_modal._propagators([modal], None, dt, n_in=2)[0]
     assert 1 < pr.block < n and pr.chunk < n  # several blocks and chunks
     s0 = np.array([0.4, -0.1, 0.02, 0.0, 0.3])
-    z = sg._foh_filter(modal, u, dt, modal.vinv_kept @ s0)
+    z = sg_modal._foh_filter(modal, u, dt, modal.vinv_kept @ s0)
     got = (modal.v_kept @ z).real.T
     # dense exact FOH: expm of [[A dt, B dt, 0], [0, 0, I], [0, 0, 0]]
     ns, ni = b.shape
@@ -399,9 +400,6 @@ def test_output_schema_and_determinism(model):
         model=model,
     )
     assert simple.attrs["fidelity"] == "simplified"
-    with pytest.raises(ValueError, match="rebuild"):
-        sg.simulate(case, model=model, heave_states=3)
-    sg.simulate(case, model=model, heave_states=8, radiation_dt=0.2)
     np.testing.assert_allclose(a.SStC2_ZQ, a.SStC3_ZQ)
 
 

@@ -22,6 +22,7 @@ import xarray as xr
 
 from fowtwin import tmd as tmd_rel
 from fowtwin.engines import surrogate as sg
+from fowtwin.engines.surrogate import modal as sg_modal
 from fowtwin.model import DOFS, fairlead_tensions, mooring_system, read_deck
 from fowtwin.model import static_equilibrium as _static_equilibrium
 
@@ -450,14 +451,14 @@ def _sid_record(m, stiffness, damping, tmd_index, force, dt, hull):
     else:
         k = np.full(3, stiffness)
         c = np.full(3, damping)
-        a, b6 = sg._state_space(m, k, c, np.zeros((3, 3)))
+        a, b6 = sg_modal._state_space(m, k, c, np.zeros((3, 3)))
         b = b6[:, 3 + tmd_index : 4 + tmd_index]
         u = force[:, None]
         row = np.zeros(a.shape[0])
         row[3 + tmd_index] = 1.0
-    modal = sg._modal(a, b)
-    sg._check_dt(modal.omega_max, dt, f"tmd{tmd_index + 1}-sid")
-    z = sg._foh_filter(modal, u, dt, np.zeros(modal.lam.size, complex))
+    modal = sg_modal._modal(a, b)
+    sg_modal._check_dt(modal.omega_max, dt, f"tmd{tmd_index + 1}-sid")
+    z = sg_modal._foh_filter(modal, u, dt, np.zeros(modal.lam.size, complex))
     cm = row @ modal.v_kept
     return (cm @ z).real
 

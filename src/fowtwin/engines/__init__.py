@@ -2,17 +2,25 @@
 
 A :class:`Case` is one simulation request: the wave elevation at the platform, a TMD
 schedule (stiffness and damping of each of the three hull TMDs, piecewise constant between
-controller updates), the fidelity, and the time step. Every engine module
-(``fowtwin.engines.surrogate``, ``fowtwin.engines.openfast``) provides
+controller updates), the fidelity, and the time step.
 
-* ``simulate(case, **options) -> xarray.Dataset`` with OpenFAST channel names and units
+:func:`get_engine` ``(name, **settings)`` returns an engine object; every engine has
+
+* ``name`` and ``version`` (recorded as the ``engine``/``engine_version`` attrs);
+* ``simulate(case) -> xarray.Dataset`` with OpenFAST channel names and units
   (``PtfmSurge`` [m], ``PtfmHeave`` [m], ``PtfmPitch`` [degree], ``TwrBsMyt`` [kN m],
   ``Wave1Elev`` [m], ``SStC{n}_ZQ`` [m], ``SStC{n}_ZQD`` [m s-1], ``SStC{n}_Fzi`` [N]) on
   coordinate ``time`` [s], and attrs ``engine``, ``engine_version``, ``fidelity``, ``case_id``;
-* ``simulate_batch(cases, **options) -> list[xarray.Dataset]`` (the GAs pass a whole
-  population; the surrogate vectorises it, OpenFAST runs one process per case).
+* ``simulate_batch(cases) -> list[xarray.Dataset]`` (the GAs pass a whole population; the
+  surrogate vectorises it, OpenFAST runs one process per case);
+* ``simulate_constant(elevation, stiffness, damping, *, dt, fidelity, channels)`` -> one
+  Dataset of the channels on (``case``, ``time``) for P constant K/C sets on one record (the
+  lookup GA's population).
 
-:func:`get_engine` is the dispatch table from engine name to module.
+The settings are the engine's (see :data:`ENGINES`): the surrogate takes ``model`` and
+``tmd_mass``; OpenFAST the keys of ``engine.openfast`` (except ``retries``) plus
+``work_dir``, ``deck_dir``, ``tmd_mass`` and ``stc_files``. An unknown key is an error that
+lists the valid ones.
 """
 
 from __future__ import annotations
@@ -30,15 +38,17 @@ __all__ = [
     "FIDELITIES",
     "TMDS",
     "Case",
+    "check_gains",
+    "check_settings",
     "constant_schedule",
     "get_engine",
     "make_schedule",
 ]
 
-#: Engine name -> module implementing ``simulate``/``simulate_batch``.
+#: Engine name -> ``module:class`` of the engine object :func:`get_engine` builds.
 ENGINES = {
-    "surrogate": "fowtwin.engines.surrogate",
-    "openfast": "fowtwin.engines.openfast",
+    "surrogate": "fowtwin.engines.surrogate:SurrogateEngine",
+    "openfast": "fowtwin.engines.openfast:OpenFASTEngine",
 }
 
 #: Model fidelities every engine accepts.
@@ -58,20 +68,91 @@ CHANNELS = (
 )
 
 
-def get_engine(name):
-    """The engine module registered under ``name``.
+def get_engine(name, **settings):
+    """The engine registered under ``name``, built with its ``settings``.
+
+    Parameters
+    ----------
+    name : {"surrogate", "openfast"}
+        A key of :data:`ENGINES` (``auto`` is resolved by :func:`resolve_engine` first).
+    **settings
+        The engine's settings (module docstring); every key must be one it knows.
+
+    Returns
+    -------
+    object
+        With ``name``, ``version``, ``simulate``, ``simulate_batch`` and
+        ``simulate_constant``.
 
     Raises
     ------
     KeyError
-        If ``name`` is not one of :data:`ENGINES` (``auto`` is resolved by the caller).
+        If ``name`` is not one of :data:`ENGINES`.
+    TypeError
+        If a setting is unknown or a required one is missing (the message lists them).
     """
     try:
-        return importlib.import_module(ENGINES[name])
+        target = ENGINES[name]
     except KeyError:
         raise KeyError(
             f"unknown engine {name!r}; known engines: {sorted(ENGINES)}"
         ) from None
+    module, cls = target.split(":")
+    return getattr(importlib.import_module(module), cls)(**settings)
+
+
+def check_settings(engine, settings, valid, required=()):
+    """Raise unless ``settings`` holds only ``valid`` keys and every ``required`` one.
+
+    Raises
+    ------
+    TypeError
+        Naming the engine, the offending keys and the valid ones.
+    """
+    unknown = sorted(set(settings) - set(valid))
+    if unknown:
+        raise TypeError(
+            f"{engine} engine: unknown setting(s) {unknown}; valid settings: "
+            f"{sorted(valid)}"
+        )
+    missing = [k for k in required if settings.get(k) is None]
+    if missing:
+        raise TypeError(
+            f"{engine} engine: missing required setting(s) {missing}; valid settings: "
+            f"{sorted(valid)}"
+        )
+
+
+def check_gains(stiffness, damping, where=""):
+    """Raise unless every TMD stiffness is positive and finite and every damping is
+    non-negative and finite (the one home of this check: schedules and batches).
+
+    Parameters
+    ----------
+    stiffness, damping : numpy.ndarray
+        K [N m-1] and C [N s m-1], any equal shapes.
+    where : str
+        Prefix of the message (e.g. ``"case 1a2b: "``).
+
+    Raises
+    ------
+    ValueError
+        Quoting the first offending value.
+    """
+    k = np.asarray(stiffness, dtype=float)
+    c = np.asarray(damping, dtype=float)
+    bad_k = ~(np.isfinite(k) & (k > 0))
+    if np.any(bad_k):
+        raise ValueError(
+            f"{where}TMD stiffness must be positive and finite [N m-1], got "
+            f"{k[bad_k][0]!r}"
+        )
+    bad_c = ~(np.isfinite(c) & (c >= 0))
+    if np.any(bad_c):
+        raise ValueError(
+            f"{where}TMD damping must be non-negative and finite [N s m-1], got "
+            f"{c[bad_c][0]!r}"
+        )
 
 
 def make_schedule(time, stiffness, damping):
@@ -102,16 +183,7 @@ def make_schedule(time, stiffness, damping):
     c = np.broadcast_to(np.asarray(damping, dtype=float), (t.size, len(TMDS))).copy()
     if t[0] != 0 or np.any(np.diff(t) <= 0):
         raise ValueError("schedule times must start at 0 s and increase strictly")
-    if not np.all(np.isfinite(k)) or np.any(k <= 0):
-        bad = k[~(np.isfinite(k) & (k > 0))][0]
-        raise ValueError(
-            f"TMD stiffness must be positive and finite [N m-1], got {bad!r}"
-        )
-    if not np.all(np.isfinite(c)) or np.any(c < 0):
-        bad = c[~(np.isfinite(c) & (c >= 0))][0]
-        raise ValueError(
-            f"TMD damping must be non-negative and finite [N s m-1], got {bad!r}"
-        )
+    check_gains(k, c)
     return xr.Dataset(
         {"stiffness": (("time", "tmd"), k), "damping": (("time", "tmd"), c)},
         coords={"time": t, "tmd": np.array(TMDS)},
