@@ -6,8 +6,9 @@ from fowtwin.logs import script_logger
 
 script_logger(snakemake.log[0])
 case = case_from_dataset(read_dataset(snakemake.input.case))
-options = dict(snakemake.params.options)
-if snakemake.input.model:  # the surrogate engine takes its model file
-    options["model"] = snakemake.input.model[0]
-ds = get_engine(snakemake.params.engine).simulate(case, **options)
-write_dataset(ds, snakemake.output.run, provenance=snakemake.params.provenance)
+# the engine's file inputs besides the case (the surrogate's model=) are settings too
+files = {k: v[0] for k, v in snakemake.input.items() if k != "case" and len(v)}
+engine = get_engine(snakemake.params.engine, **snakemake.params.settings, **files)
+write_dataset(
+    engine.simulate(case), snakemake.output.run, provenance=snakemake.params.provenance
+)

@@ -69,8 +69,11 @@ def test_interpolate_zeta_linear_and_held():
     assert lookup.interpolate_zeta(20.0, tab) == pytest.approx(0.6)
 
 
-def test_evaluator_runs_other_engines_case_by_case(train, tmp_path, monkeypatch):
-    # an engine without a batch path gets one constant-schedule Case per individual
+def test_evaluator_builds_its_engine_from_settings_and_inputs(
+    train, tmp_path, monkeypatch
+):
+    # the evaluator does not branch on the engine: get_engine(name, **settings, **files)
+    # and one simulate_constant call per population
     import sys
     import types
 
@@ -81,20 +84,24 @@ def test_evaluator_runs_other_engines_case_by_case(train, tmp_path, monkeypatch)
 
     seen = []
 
-    def simulate_batch(cases, **options):
-        out = []
-        for case in cases:
-            seen.append((case, options))
-            c = float(case.schedule["damping"].values[0, 0])
-            t = case.elevation["time"].values
-            pitch = case.elevation.values / (1.0 + c / 1e5)  # more damping, less pitch
-            out.append(xr.Dataset({"PtfmPitch": ("time", pitch)}, coords={"time": t}))
-        return out
+    class FakeEngine:
+        name = "fake"
+
+        def __init__(self, **settings):
+            seen.append(("settings", settings))
+
+        def simulate_constant(self, elevation, k, c, *, dt, fidelity, channels):
+            seen.append(("call", (k.shape, dt, fidelity, tuple(channels))))
+            pitch = elevation.values[None, :] / (1.0 + c[:, :1] / 1e5)  # more damping
+            return xr.Dataset(
+                {"PtfmPitch": (("case", "time"), pitch)},
+                coords={"time": elevation["time"].values},
+            )
 
     fake = types.ModuleType("fake_engine")
-    fake.simulate_batch = simulate_batch
+    fake.FakeEngine = FakeEngine
     monkeypatch.setitem(sys.modules, "fake_engine", fake)
-    monkeypatch.setitem(engines.ENGINES, "fake", "fake_engine")
+    monkeypatch.setitem(engines.ENGINES, "fake", "fake_engine:FakeEngine")
     path = tmp_path / "train.nc"
     write_dataset(train, path)
     entry = lookup.ga_problem(
@@ -108,13 +115,13 @@ def test_evaluator_runs_other_engines_case_by_case(train, tmp_path, monkeypatch)
         mass=686000.0,
         dt=0.1,
         engine="fake",
-        engine_options={"timeout_s": 5},
+        engine_settings={"timeout_s": 5},
     )
     assert entry["mode"] == "scatter" and "model" not in entry["inputs"]
     evaluate = lookup.ga_evaluator(entry["inputs"], **entry["options"])
     fit = evaluate(np.array([[0.0], [0.5], [1.0]]))
-    assert len(seen) == 3 and all(o == {"timeout_s": 5} for _, o in seen)
-    assert all(
-        c.fidelity == "simplified" and c.schedule.sizes["time"] == 1 for c, _ in seen
-    )
+    assert seen == [
+        ("settings", {"timeout_s": 5}),
+        ("call", ((3, 3), 0.1, "simplified", ("PtfmPitch",))),
+    ]
     assert fit[0] > fit[1] > fit[2] > 0

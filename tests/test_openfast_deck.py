@@ -20,13 +20,15 @@ from fowtwin.engines import (
 from fowtwin.engines.openfast_deck import (
     DeckSettings,
     ballast_without_tmds,
+    tmd_positions,
+    write_case_deck,
+)
+from fowtwin.engines.openfast_files import (
     elevation_file_rows,
     schedule_rows,
     stc_group_index,
-    tmd_positions,
     validate_elevation_file,
     wave_steps,
-    write_case_deck,
     write_elevation_file,
 )
 from fowtwin.errors import DeckError
@@ -311,7 +313,7 @@ def test_fixed_full_deck_without_second_order(tmp_path):
         dt=0.1,
     )
     fst = write_case_deck(
-        case, tmp_path, DeckSettings(second_order=False, dt_full=0.025)
+        case, tmp_path, DeckSettings(tmd_mass=MASS, second_order=False, dt_full=0.025)
     )
     vt = _reread(fst)
     assert vt["Fst"]["DT"] == 0.025
@@ -332,7 +334,7 @@ def test_fixed_full_deck_without_second_order(tmp_path):
 def test_output_step_must_be_a_multiple_of_the_integration_step(tmp_path):
     case = Case(_elevation(), constant_schedule([1e6] * 3, [1e5] * 3), dt=0.07)
     with pytest.raises(DeckError, match="whole multiple"):
-        write_case_deck(case, tmp_path, DeckSettings())
+        write_case_deck(case, tmp_path, DeckSettings(tmd_mass=MASS))
 
 
 def test_duration_must_be_a_multiple_of_the_output_step(tmp_path):
@@ -340,7 +342,7 @@ def test_duration_must_be_a_multiple_of_the_output_step(tmp_path):
         _elevation(), constant_schedule([1e6] * 3, [1e5] * 3), dt=0.1, duration=30.05
     )
     with pytest.raises(DeckError, match="duration 30.05 s must be a whole multiple"):
-        write_case_deck(case, tmp_path, DeckSettings())
+        write_case_deck(case, tmp_path, DeckSettings(tmd_mass=MASS))
 
 
 def test_case_file_round_trip(tmp_path):

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from fowtwin.engines import Case, make_schedule
+from fowtwin.engines import Case, get_engine, make_schedule
 from fowtwin.engines import openfast as of
 
 EXE = of.find_executable(None)
@@ -62,9 +62,14 @@ def scheduled_run(tmp_path_factory):
         name="real-scheduled",
     )
     work = tmp_path_factory.mktemp("openfast")
-    return case, of.simulate(
-        case, executable=str(EXE), work_dir=str(work), timeout_s=1800
+    engine = get_engine(
+        "openfast",
+        executable=str(EXE),
+        work_dir=str(work),
+        timeout_s=1800,
+        tmd_mass=686000.0,
     )
+    return case, engine.simulate(case)
 
 
 def test_scheduled_tmds_follow_the_commanded_k_and_c(scheduled_run):

@@ -25,7 +25,7 @@ from fowtwin.engines import (
     resolve_engine,
 )
 from fowtwin.engines import openfast as of
-from fowtwin.engines.openfast_run import harvest
+from fowtwin.engines.openfast_run import HarvestSpec, harvest
 from fowtwin.errors import ConfigError, EngineError
 
 # The fake's channels and OpenFAST units (ElastoDyn/SeaState/ServoDyn conventions).
@@ -145,8 +145,21 @@ def _case(duration=20.0, scheduled=False, fidelity="simplified"):
     return Case(eta, sched, fidelity=fidelity, dt=0.1, name="fake")
 
 
+#: TMD mass of the fake runs [kg] (its static weight is added back to SStCn_Fzi).
+MASS = 686000.0
+
+
 def _options(tmp_path, exe, **extra):
-    return {"executable": str(exe), "work_dir": str(tmp_path / "runs"), **extra}
+    return {
+        "executable": str(exe),
+        "work_dir": str(tmp_path / "runs"),
+        "tmd_mass": MASS,
+        **extra,
+    }
+
+
+def _engine(**settings):
+    return get_engine("openfast", **settings)
 
 
 @pytest.mark.parametrize("fidelity", ["simplified", "full"])
@@ -156,7 +169,7 @@ def test_successful_run_is_harvested_in_the_common_schema(
 ):
     exe = _fake(tmp_path)
     case = _case(fidelity=fidelity)
-    ds = of.simulate(case, **_options(tmp_path, exe, output_format=output_format))
+    ds = _engine(**_options(tmp_path, exe, output_format=output_format)).simulate(case)
     assert set(CHANNELS) <= set(ds.data_vars)
     assert ("PtfmSway" in ds) == (fidelity == "full")
     assert ds.sizes["time"] == 201 and ds["time"].values[-1] == pytest.approx(20.0)
@@ -176,13 +189,13 @@ def test_finished_case_is_reused_and_other_settings_rerun(tmp_path):
     case = _case()
     opts = _options(tmp_path, exe)
     runs = tmp_path / "runs.txt"  # the fake appends a line per run
-    first = of.simulate(case, **opts)
-    again = of.simulate(case, **opts)
+    first = _engine(**opts).simulate(case)
+    again = _engine(**opts).simulate(case)
     assert runs.read_text().count("run") == 1
     xr.testing.assert_identical(first, again)
-    of.simulate(case, **opts, second_order=False)  # another deck: must run again
+    _engine(**opts, second_order=False).simulate(case)  # another deck: must run again
     assert runs.read_text().count("run") == 2
-    of.simulate(case, **opts, second_order=False)
+    _engine(**opts, second_order=False).simulate(case)
     assert runs.read_text().count("run") == 2
     stamp = json.loads(
         (tmp_path / "runs" / case.case_id / "fowtwin_done.json").read_text()
@@ -193,7 +206,7 @@ def test_finished_case_is_reused_and_other_settings_rerun(tmp_path):
 def test_keep_outputs_false_prunes_the_case_folder(tmp_path):
     exe = _fake(tmp_path)
     case = _case()
-    of.simulate(case, **_options(tmp_path, exe, keep_outputs=False))
+    _engine(**_options(tmp_path, exe, keep_outputs=False)).simulate(case)
     left = {p.name for p in (tmp_path / "runs" / case.case_id).iterdir()}
     assert left <= {
         "fowtwin_done.json",
@@ -204,7 +217,7 @@ def test_keep_outputs_false_prunes_the_case_folder(tmp_path):
     }
     assert "case_result.nc" in left
     # and it is still reused
-    of.simulate(case, **_options(tmp_path, exe, keep_outputs=False))
+    _engine(**_options(tmp_path, exe, keep_outputs=False)).simulate(case)
 
 
 FAULTS = [
@@ -226,7 +239,7 @@ def test_faults_are_detected_and_name_case_and_log(tmp_path, mode, match, caplog
     exe = _fake(tmp_path, mode)
     case = _case()
     with pytest.raises(EngineError, match=match) as info:
-        of.simulate(case, **_options(tmp_path, exe))
+        _engine(**_options(tmp_path, exe)).simulate(case)
     # the end of OpenFAST's own log is copied into fowtwin's log (the rule's log)
     assert any("last lines of" in r.getMessage() for r in caplog.records)
     err = info.value
@@ -240,46 +253,49 @@ def test_faults_are_detected_and_name_case_and_log(tmp_path, mode, match, caplog
 def test_truncated_text_output_is_detected(tmp_path):
     exe = _fake(tmp_path, "truncated")
     with pytest.raises(EngineError, match="truncated or malformed"):
-        of.simulate(_case(), **_options(tmp_path, exe, output_format="text"))
+        _engine(**_options(tmp_path, exe, output_format="text")).simulate(_case())
 
 
 def test_hang_past_the_timeout_is_killed(tmp_path):
     exe = _fake(tmp_path, "hang")
     case = _case()
     with pytest.raises(EngineError, match="timeout of 2.0 s") as info:
-        of.simulate(case, **_options(tmp_path, exe, timeout_s=2.0))
+        _engine(**_options(tmp_path, exe, timeout_s=2.0)).simulate(case)
     assert info.value.case_id == case.case_id
 
 
 def test_failed_case_is_rerun_next_time(tmp_path):
     case = _case()
     with pytest.raises(EngineError):
-        of.simulate(case, **_options(tmp_path, _fake(tmp_path, "nan")))
-    ds = of.simulate(case, **_options(tmp_path, _fake(tmp_path, "ok")))
+        _engine(**_options(tmp_path, _fake(tmp_path, "nan"))).simulate(case)
+    ds = _engine(**_options(tmp_path, _fake(tmp_path, "ok"))).simulate(case)
     assert np.all(np.isfinite(ds["PtfmPitch"]))
 
 
 def test_batch_runs_every_case_and_reports_failures(tmp_path):
     exe = _fake(tmp_path)
     cases = [_case(20.0), _case(20.0, scheduled=True), _case(10.0)]
-    out = of.simulate_batch(cases, workers=2, **_options(tmp_path, exe))
+    out = _engine(workers=2, **_options(tmp_path, exe)).simulate_batch(cases)
     assert [d.attrs["case_id"] for d in out] == [c.case_id for c in cases]
     bad = _fake(tmp_path, "exit3")
     with pytest.raises(EngineError, match="2 of 2 OpenFAST case"):
-        of.simulate_batch([_case(12.0), _case(14.0)], **_options(tmp_path, bad))
+        _engine(**_options(tmp_path, bad)).simulate_batch([_case(12.0), _case(14.0)])
 
 
 def test_unknown_option_is_rejected(tmp_path):
-    with pytest.raises(TypeError):
-        of.simulate(_case(), **_options(tmp_path, _fake(tmp_path)), wave_cutof=0.1)
+    with pytest.raises(TypeError, match=r"unknown setting.*wave_cutof.*valid settings"):
+        _engine(**_options(tmp_path, _fake(tmp_path)), wave_cutof=0.1)
+    with pytest.raises(TypeError, match=r"missing required setting.*tmd_mass"):
+        _engine(work_dir=str(tmp_path))
 
 
 def test_harvest_reads_by_name_not_position(tmp_path):
     exe = _fake(tmp_path)
     case = _case()
-    of.simulate(case, **_options(tmp_path, exe))
+    _engine(**_options(tmp_path, exe)).simulate(case)
     outb = tmp_path / "runs" / case.case_id / "case.outb"
-    ds = harvest(outb, channels=["TwrBsMyt", "PtfmHeave"], tmax=20.0, dt_out=0.1)
+    spec = HarvestSpec(channels=("TwrBsMyt", "PtfmHeave"), tmax=20.0, dt_out=0.1)
+    ds = harvest(outb, spec)
     assert list(ds.data_vars) == ["TwrBsMyt", "PtfmHeave"]
     assert float(ds["TwrBsMyt"].mean()) == pytest.approx(-1.1e5, rel=1e-3)
 
@@ -291,7 +307,7 @@ def test_missing_executable_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setenv("PATH", str(tmp_path))
     monkeypatch.delenv("FOWTWIN_OPENFAST", raising=False)
     with pytest.raises(EngineError, match="engine.openfast.executable"):
-        of.simulate(_case(), work_dir=str(tmp_path))
+        _engine(work_dir=str(tmp_path), tmd_mass=MASS).simulate(_case())
     assert resolve_engine("auto", None) == "surrogate"
     with pytest.raises(EngineError, match="no OpenFAST executable"):
         resolve_engine("openfast", str(tmp_path / "nope"))
@@ -307,7 +323,8 @@ def test_executable_found_through_env_or_path(tmp_path, monkeypatch):
     os.symlink(exe, tmp_path / "bin" / "openfast")
     monkeypatch.setenv("PATH", str(tmp_path / "bin"))
     assert of.find_executable(None) == exe.resolve()
-    assert get_engine(resolve_engine("openfast", None)) is of
+    engine = get_engine(resolve_engine("openfast", None), tmd_mass=MASS)
+    assert isinstance(engine, of.OpenFASTEngine) and "fake" in engine.version
 
 
 def test_config_rejects_openfast_without_executable(base_config, tmp_path, monkeypatch):

@@ -163,12 +163,12 @@ def test_intact_wamit_files_still_read():
 
 @pytest.mark.parametrize("name", [f"{ROOT}_ElastoDyn.dat", f"{ROOT}_ServoDyn.dat"])
 def test_truncated_deck_file_names_it_in_the_openfast_deck_writer(tmp_path, name):
-    from fowtwin.engines.openfast_deck import _base_deck
+    from fowtwin.engines.openfast_deck import base_deck
 
     deck = linked_deck(tmp_path)
     truncate(deck / name)
     with pytest.raises(DeckError, match="truncated or malformed deck file") as info:
-        _base_deck(str(deck), None)
+        base_deck(str(deck), None)
     assert str(info.value).startswith(str(deck / name)), str(info.value)
 
 

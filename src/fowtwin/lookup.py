@@ -179,7 +179,8 @@ class PitchObjective:
         TMD mass. [kg]
     simulate : callable
         ``simulate(elevation, stiffness (P, 3), damping (P, 3)) -> Dataset`` with channels
-        on (``case``, ``time``) — the surrogate's batch path or a wrapper over another engine.
+        on (``case``, ``time``): an engine's ``simulate_constant`` with the time step,
+        fidelity and channels bound (see :func:`ga_evaluator`).
     weights : Mapping
         Channel -> weight of its standard deviation. [channel unit]^-1
     """
@@ -227,17 +228,18 @@ def ga_evaluator(
     fidelity="simplified",
     weights=None,
     engine="surrogate",
-    engine_options=None,
+    engine_settings=None,
 ):
     """Evaluator factory of the lookup GA (``"fowtwin.lookup:ga_evaluator"``).
 
     Parameters
     ----------
     inputs : Mapping
-        ``train`` (the block's wave train) and, for the surrogate, ``model``
-        (``results/model/surrogate.nc``).
+        ``train`` (the block's wave train) and the engine's file inputs (for the surrogate,
+        ``model``: ``results/model/surrogate.nc``), which are passed to
+        :func:`fowtwin.engines.get_engine` as settings.
     sea_state : str
-        Block name (case names).
+        Block name (the problem's label; not used by the evaluation).
     n_waves, ramp_s
         x_w and T_ramp of :func:`select_wave_region`.
     mass : float
@@ -249,16 +251,16 @@ def ga_evaluator(
     weights : Mapping, optional
         Channel weights of the fitness (default PtfmPitch only).
     engine : {"surrogate", "openfast"}
-        The surrogate evaluates a whole population in one frequency-domain batch call; any
-        other engine runs one case per individual through its ``simulate_batch`` (the
-        workflow then runs the GA in scatter mode, one job per individual).
-    engine_options : Mapping, optional
-        Keyword options of the engine's ``simulate_batch`` (not used by the surrogate).
+        The resolved engine; a population is one ``simulate_constant`` call (the surrogate
+        solves it in one batch, OpenFAST runs a case per individual).
+    engine_settings : Mapping, optional
+        The engine's settings other than file inputs (see :func:`fowtwin.engines.get_engine`).
 
     Returns
     -------
     PitchObjective
     """
+    from fowtwin.engines import get_engine
     from fowtwin.io import read_dataset
 
     train = read_dataset(inputs["train"], required=["Wave1Elev"])
@@ -267,34 +269,13 @@ def ga_evaluator(
     te = block_period(eta, t)
     elevation = region_elevation(train, region)
     channels = sorted(set(weights or {"PtfmPitch": 1.0}))
-    if engine == "surrogate":
-        from fowtwin.engines.surrogate import load_model, simulate_constant
+    files = {k: v for k, v in inputs.items() if k != "train"}
+    sim = get_engine(engine, **dict(engine_settings or {}), **files)
 
-        model = load_model(inputs["model"])
-
-        def simulate(elev, k, c):
-            return simulate_constant(
-                elev, k, c, model=model, dt=dt, fidelity=fidelity, channels=channels
-            )
-    else:
-        from fowtwin.engines import Case, constant_schedule, get_engine
-
-        batch = get_engine(engine).simulate_batch
-        options = dict(engine_options or {})
-
-        def simulate(elev, k, c):
-            cases = [
-                Case(
-                    elevation=elev,
-                    schedule=constant_schedule(k[i], c[i]),
-                    fidelity=fidelity,
-                    dt=dt,
-                    name=f"lookup_{sea_state}",
-                )
-                for i in range(len(k))
-            ]
-            runs = batch(cases, **options)
-            return xr.concat([r[channels] for r in runs], dim="case")
+    def simulate(elev, k, c):
+        return sim.simulate_constant(
+            elev, k, c, dt=dt, fidelity=fidelity, channels=channels
+        )
 
     return PitchObjective(
         elevation,
@@ -321,7 +302,7 @@ def ga_problem(
     weights=None,
     zeta_bounds=(0.0, 1.0),
     engine="surrogate",
-    engine_options=None,
+    engine_settings=None,
 ):
     """A GA problem entry (for the workflow's ``GA_PROBLEMS``) finding ζ of one block.
 
@@ -363,7 +344,7 @@ def ga_problem(
             "fidelity": fidelity,
             "weights": dict(weights) if weights else None,
             "engine": engine,
-            "engine_options": dict(engine_options or {}),
+            "engine_settings": dict(engine_settings or {}),
         },
     }
 

@@ -46,8 +46,9 @@ RUN_ENGINE = resolve_engine(
     config["engine"]["name"], config["engine"]["openfast"]["executable"]
 )
 RUN_OPTIONS = {
-    # engine.surrogate holds model-building settings (engine stage); simulate takes model=
-    "surrogate": {},
+    # engine.surrogate holds model-building settings (engine stage); the model file itself
+    # is a rule input, passed to get_engine as model=
+    "surrogate": {"tmd_mass": config["tmd"]["mass"]},
     "openfast": {
         **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
         "work_dir": "results/runs/openfast",

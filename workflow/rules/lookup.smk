@@ -23,7 +23,7 @@ GA_PROBLEMS.update(
                 weights=config["lookup"]["weights"],
                 zeta_bounds=config["lookup"]["zeta_bounds"],
                 engine=RUN_ENGINE,
-                engine_options=RUN_OPTIONS,
+                engine_settings=RUN_OPTIONS,
             ),
             "provenance": prov("lookup", "engine", "tmd", "waves", "sea_states"),
         }

@@ -23,7 +23,7 @@ rule simulate_case:
         mem_mb=4000,
     params:
         engine=RUN_ENGINE,
-        options=RUN_OPTIONS,
+        settings=RUN_OPTIONS,
         provenance=prov("engine", "tmd"),
     script:
         "../../scripts/simulate_case.py"

@@ -9,8 +9,9 @@ version) and the harvested ``case_result.nc``; calling ``simulate`` again with t
 and settings reuses it without running OpenFAST. A failed case keeps its partial outputs and
 its log (``case.log``) for diagnosis and is rerun next time.
 
-The keyword options are the keys of the config section ``engine.openfast`` (except
-``retries``, which the workflow uses), plus ``work_dir``, ``deck_dir`` and ``tmd_mass``.
+The engine takes one :class:`OpenFASTSettings`, built from the keys of the config section
+``engine.openfast`` (except ``retries``, which the workflow uses) plus ``work_dir``,
+``deck_dir``, ``tmd_mass`` and ``stc_files`` (:class:`OpenFASTEngine`).
 """
 
 from __future__ import annotations
@@ -23,9 +24,13 @@ import logging
 import shutil
 import time
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
-from fowtwin.engines import TMDS
+import numpy as np
+import xarray as xr
+
+from fowtwin.engines import CHANNELS, TMDS, Case, check_settings, constant_schedule
 from fowtwin.engines.openfast_deck import (
     DECK_ROOT,
     DeckSettings,
@@ -35,6 +40,7 @@ from fowtwin.engines.openfast_deck import (
 )
 from fowtwin.engines.openfast_run import (
     ENV_EXECUTABLE,
+    HarvestSpec,
     check_log,
     engine_version,
     find_executable,
@@ -46,6 +52,8 @@ from fowtwin.io import read_dataset, write_dataset
 
 __all__ = [
     "ENV_EXECUTABLE",
+    "OpenFASTEngine",
+    "OpenFASTSettings",
     "config_problems",
     "engine_version",
     "find_executable",
@@ -79,82 +87,132 @@ def require_executable(executable=None):
     return path
 
 
-def _settings(full, simplified, **kwargs):
-    full = dict(full or {})
-    simplified = dict(simplified or {})
-    for label, section in (("full", full), ("simplified", simplified)):
-        unknown = set(section) - {"dt"}
-        if unknown:
-            raise EngineError(
-                f"engine.openfast.{label}: unknown option(s) {sorted(unknown)}; allowed: dt"
-            )
-    extra = {}
-    if "dt" in full:
-        extra["dt_full"] = float(full["dt"])
-    if "dt" in simplified:
-        extra["dt_simplified"] = float(simplified["dt"])
-    return DeckSettings(**extra, **kwargs)
+#: Settings of the run (the rest go to :class:`DeckSettings`).
+_RUN_KEYS = (
+    "executable",
+    "timeout_s",
+    "work_dir",
+    "keep_outputs",
+    "max_mean_heave_m",
+    "workers",
+)
+#: Settings of the deck, as :class:`DeckSettings` fields (``full``/``simplified`` give the
+#: glue-code steps ``dt_full``/``dt_simplified``).
+_DECK_KEYS = (
+    "full",
+    "simplified",
+    "second_order",
+    "wind",
+    "output_format",
+    "wave_low_cutoff",
+    "wave_high_cutoff",
+    "tmd_mass",
+    "stc_files",
+    "deck_dir",
+    "templates_dir",
+)
 
 
-def simulate(
-    case,
-    *,
-    executable=None,
-    timeout_s=7200.0,
-    work_dir="openfast_runs",
-    full=None,
-    simplified=None,
-    second_order=True,
-    wind=False,
-    output_format="binary",
-    wave_low_cutoff=0.0,
-    wave_high_cutoff=None,
-    keep_outputs=True,
-    max_mean_heave_m=5.0,
-    deck_dir=None,
-    tmd_mass=686000.0,
-    stc_files=None,
-    templates_dir=None,
-):
+@dataclass(frozen=True)
+class OpenFASTSettings:
+    """Everything the OpenFAST engine needs besides the case.
+
+    Build it with :meth:`from_config` from the keys of the config section
+    ``engine.openfast`` (except ``retries``) plus ``work_dir``, ``deck_dir``, ``tmd_mass``
+    and ``stc_files``.
+
+    Parameters
+    ----------
+    deck : DeckSettings
+        What determines a generated deck (time steps, second order, wind, output format,
+        wave cut-offs, TMD mass and positions, deck and template folders).
+    executable : str, optional
+        OpenFAST executable (path or command); ``None`` = ``$FOWTWIN_OPENFAST`` or
+        ``openfast`` on ``PATH``.
+    timeout_s : float
+        Wall-clock limit of one run. [s]
+    work_dir : str
+        Parent of the case folders ``<work_dir>/<case_id>/`` and of the deck cache
+        ``<work_dir>/.deck_cache/``.
+    keep_outputs : bool
+        Keep the deck and raw output of a finished case (``False`` keeps only the stamp, the
+        harvested result, the log and the summary).
+    max_mean_heave_m : float
+        A run whose mean heave exceeds this magnitude is rejected. [m]
+    workers : int
+        Concurrent OpenFAST processes of :func:`simulate_batch`.
+    """
+
+    deck: DeckSettings
+    executable: str | None = None
+    timeout_s: float = 7200.0
+    work_dir: str = "openfast_runs"
+    keep_outputs: bool = True
+    max_mean_heave_m: float = 5.0
+    workers: int = 1
+
+    @classmethod
+    def from_config(cls, **settings):
+        """The settings from config-style keys (see the class docstring).
+
+        Raises
+        ------
+        TypeError
+            For an unknown key or a missing ``tmd_mass`` (listing the valid keys).
+        EngineError
+            For an unknown key inside ``full`` or ``simplified`` (only ``dt``).
+        DeckError
+            For a deck setting out of range.
+        """
+        check_settings("openfast", settings, _RUN_KEYS + _DECK_KEYS, ("tmd_mass",))
+        deck = {k: v for k, v in settings.items() if k in _DECK_KEYS}
+        for label in ("full", "simplified"):
+            section = dict(deck.pop(label, None) or {})
+            unknown = set(section) - {"dt"}
+            if unknown:
+                raise EngineError(
+                    f"engine.openfast.{label}: unknown option(s) {sorted(unknown)}; "
+                    "allowed: dt"
+                )
+            if "dt" in section:
+                deck[f"dt_{label}"] = float(section["dt"])
+        for key in ("wave_low_cutoff", "tmd_mass"):
+            if key in deck:
+                deck[key] = float(deck[key])
+        for key in ("second_order", "wind"):
+            if key in deck:
+                deck[key] = bool(deck[key])
+        if deck.get("wave_high_cutoff") is not None:
+            deck["wave_high_cutoff"] = float(deck["wave_high_cutoff"])
+        if deck.get("stc_files") is not None:
+            deck["stc_files"] = tuple(str(f) for f in deck["stc_files"])
+        for key in ("deck_dir", "templates_dir"):
+            if deck.get(key) is not None:
+                deck[key] = str(deck[key])
+        run = {k: v for k, v in settings.items() if k in _RUN_KEYS}
+        if run.get("executable") is not None:
+            run["executable"] = str(run["executable"])
+        run["work_dir"] = str(run.get("work_dir", cls.work_dir))
+        for key in ("timeout_s", "max_mean_heave_m"):
+            if key in run:
+                run[key] = float(run[key])
+        return cls(deck=DeckSettings(**deck), **run)
+
+    @property
+    def cache_dir(self):
+        """Folder of the base-deck and DISCON caches shared by the work folder's cases."""
+        return Path(self.work_dir) / ".deck_cache"
+
+
+def simulate(case, settings):
     """Simulate one case with OpenFAST.
 
     Parameters
     ----------
     case : fowtwin.engines.Case
         The case.
-    executable : str or path-like, optional
-        OpenFAST executable (path or command); ``None`` = ``$FOWTWIN_OPENFAST`` or
-        ``openfast`` on ``PATH``.
-    timeout_s : float
-        Wall-clock limit of one run. [s]
-    work_dir : str or path-like
-        Parent of the case folders ``<work_dir>/<case_id>/``.
-    full, simplified : dict, optional
-        Fidelity settings, ``{"dt": glue-code step [s]}`` (defaults 0.025 and 0.05 s).
-    second_order : bool
-        Keep HydroDyn's second-order difference-frequency loads (full QTF).
-    wind : bool
-        Keep the base deck's aerodynamics and steady wind; ``False`` = waves only.
-    output_format : {"binary", "compressed", "text"}
-        OpenFAST output file (lossless float64 ``.outb``, 16-bit ``.outb``, text ``.out``).
-    wave_low_cutoff : float
-        SeaState ``WvLowCOff`` applied to the supplied elevation. [rad s-1]
-    wave_high_cutoff : float, optional
-        SeaState ``WvHiCOff``; ``None`` = Nyquist, pi/WaveDT. [rad s-1]
-    keep_outputs : bool
-        Keep the deck and raw output of a finished case (``False`` keeps only the stamp, the
-        harvested result, the log and the summary).
-    max_mean_heave_m : float
-        A run whose mean heave exceeds this magnitude is rejected. [m]
-    deck_dir : str, optional
-        Base deck folder (``engine.deck_dir``); ``None`` = rosco's deck.
-    tmd_mass : float
-        Mass of each hull TMD (``tmd.mass``). [kg]
-    stc_files : list of str, optional
-        StC files giving the TMD positions (``tmd.stc_files``); ``None`` = the deck's
-        ``StC-Force-Col{1,2,3}.dat``, as the surrogate uses.
-    templates_dir : str, optional
-        Folder of the deck fragments; ``None`` = the repository's ``openfast_templates/``.
+    settings : OpenFASTSettings
+        Engine settings.
 
     Returns
     -------
@@ -164,8 +222,8 @@ def simulate(
         ``SStCn_Fzi`` (global z) and ``SStCn_Fzl`` are OpenFAST's values in N with the TMD's
         static weight m g added back; ``SStCn_Fzl`` is then exactly the spring-damper force
         K u + C u' (the surrogate's ``SStCn_Fzi``), while the global ``SStCn_Fzi`` also holds
-        the local x reaction m (g sin(pitch) - a_x) projected on z. Attrs ``engine``, ``engine_version``, ``fidelity``, ``case_id``,
-        ``case_name``.
+        the local x reaction m (g sin(pitch) - a_x) projected on z. Attrs ``engine``,
+        ``engine_version``, ``fidelity``, ``case_id``, ``case_name``.
 
     Raises
     ------
@@ -176,29 +234,16 @@ def simulate(
         If the deck cannot be generated (e.g. an output step that is not a whole multiple of
         the integration step).
     """
-    exe = require_executable(executable)
+    exe = require_executable(settings.executable)
     version = engine_version(exe)
-    settings = _settings(
-        full,
-        simplified,
-        second_order=bool(second_order),
-        wind=bool(wind),
-        output_format=output_format,
-        wave_low_cutoff=float(wave_low_cutoff),
-        wave_high_cutoff=None if wave_high_cutoff is None else float(wave_high_cutoff),
-        tmd_mass=float(tmd_mass),
-        stc_files=None if stc_files is None else tuple(str(f) for f in stc_files),
-        deck_dir=None if deck_dir is None else str(deck_dir),
-        templates_dir=None if templates_dir is None else str(templates_dir),
-    )
     case_id = case.case_id
-    case_dir = Path(work_dir) / case_id
+    case_dir = Path(settings.work_dir) / case_id
     case_dir.mkdir(parents=True, exist_ok=True)
     stamp = {
         "case_id": case_id,
-        "settings_digest": settings.digest(),
+        "settings_digest": settings.deck.digest(),
         "engine_version": version,
-        "max_mean_heave_m": float(max_mean_heave_m),
+        "max_mean_heave_m": float(settings.max_mean_heave_m),
     }
     with _locked(case_dir):
         cached = _cached_result(case_dir, stamp)
@@ -209,46 +254,13 @@ def simulate(
             return cached
         _clear(case_dir)
         t0 = time.perf_counter()
-        fst = write_case_deck(case, case_dir, settings)
+        fst = write_case_deck(case, case_dir, settings.deck, settings.cache_dir)
         t_deck = time.perf_counter() - t0
-        log_path = case_dir / _LOG
         logger.info(
             "case %s (%s): running %s on %s (TMax %g s, %s fidelity)",
-            case.name,
-            case_id,
-            exe,
-            fst,
-            case.tmax,
-            case.fidelity,
+            *(case.name, case_id, exe, fst, case.tmax, case.fidelity),
         )
-        try:
-            result = run_openfast(
-                fst,
-                executable=exe,
-                timeout_s=float(timeout_s),
-                log_path=log_path,
-                case_id=case_id,
-            )
-            check_log(result, case_id=case_id)
-            t0 = time.perf_counter()
-            suffix = ".out" if settings.output_format == "text" else ".outb"
-            # OpenFAST's SStCn_Fzi includes the TMD weight carried by the preload (-m g); the
-            # common schema (and the surrogate) gives the spring-damper force K u + C u'
-            weight = settings.tmd_mass * deck_gravity(settings)
-            ds = harvest(
-                case_dir / f"{DECK_ROOT}{suffix}",
-                channels=output_channels(case.fidelity),
-                tmax=case.tmax,
-                dt_out=case.dt,
-                offsets={f"SStC{n}_F{a}": weight for n in TMDS for a in ("zi", "zl")},
-                max_mean_heave_m=float(max_mean_heave_m),
-                case_id=case_id,
-                log_path=log_path,
-            )
-        except EngineError:
-            _log_tail(log_path)
-            raise
-        t_harvest = time.perf_counter() - t0
+        result, ds, t_harvest = _run_and_harvest(case, fst, exe, settings)
         ds.attrs.update(
             engine="openfast",
             engine_version=version,
@@ -267,28 +279,60 @@ def simulate(
         )
         logger.info(
             "case %s (%s): OpenFAST %.1f s wall, deck %.2f s, harvest %.2f s",
-            case.name,
-            case_id,
-            result.wall_s,
-            t_deck,
-            t_harvest,
+            *(case.name, case_id, result.wall_s, t_deck, t_harvest),
         )
-        if not keep_outputs:
+        if not settings.keep_outputs:
             _prune(case_dir)
         return read_dataset(case_dir / _RESULT)  # identical to what a reuse returns
 
 
-def simulate_batch(cases, *, workers=1, **options):
-    """Simulate several cases, one OpenFAST process each, ``workers`` at a time.
+def _run_and_harvest(case, fst, exe, settings):
+    """Run OpenFAST on ``fst``, check it and harvest it: (RunResult, Dataset, harvest s)."""
+    case_dir = fst.parent
+    log_path = case_dir / _LOG
+    try:
+        result = run_openfast(
+            fst,
+            executable=exe,
+            timeout_s=float(settings.timeout_s),
+            log_path=log_path,
+            case_id=case.case_id,
+        )
+        check_log(result, case_id=case.case_id)
+        t0 = time.perf_counter()
+        suffix = ".out" if settings.deck.output_format == "text" else ".outb"
+        # OpenFAST's SStCn_Fzi includes the TMD weight carried by the preload (-m g); the
+        # common schema (and the surrogate) gives the spring-damper force K u + C u'
+        weight = settings.deck.tmd_mass * deck_gravity(
+            settings.deck.deck_dir, settings.deck.templates_dir, settings.cache_dir
+        )
+        ds = harvest(
+            case_dir / f"{DECK_ROOT}{suffix}",
+            HarvestSpec(
+                channels=output_channels(case.fidelity),
+                tmax=case.tmax,
+                dt_out=case.dt,
+                offsets={f"SStC{n}_F{a}": weight for n in TMDS for a in ("zi", "zl")},
+                max_mean_heave_m=float(settings.max_mean_heave_m),
+            ),
+            case_id=case.case_id,
+            log_path=log_path,
+        )
+    except EngineError:
+        _log_tail(log_path)
+        raise
+    return result, ds, time.perf_counter() - t0
+
+
+def simulate_batch(cases, settings):
+    """Simulate several cases, one OpenFAST process each, ``settings.workers`` at a time.
 
     Parameters
     ----------
     cases : sequence of fowtwin.engines.Case
         The cases.
-    workers : int
-        Concurrent OpenFAST processes (each uses one core).
-    **options
-        Options of :func:`simulate` (unknown names raise ``TypeError``).
+    settings : OpenFASTSettings
+        Engine settings.
 
     Returns
     -------
@@ -301,10 +345,10 @@ def simulate_batch(cases, *, workers=1, **options):
         After every case has been tried, if any failed (listing each failure).
     """
     cases = list(cases)
-    if workers < 1:
-        raise ValueError(f"workers must be >= 1, got {workers!r}")
-    with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(simulate, c, **options) for c in cases]
+    if settings.workers < 1:
+        raise ValueError(f"workers must be >= 1, got {settings.workers!r}")
+    with concurrent.futures.ThreadPoolExecutor(max_workers=settings.workers) as pool:
+        futures = [pool.submit(simulate, c, settings) for c in cases]
         concurrent.futures.wait(futures)
     errors = [f.exception() for f in futures if f.exception() is not None]
     for err in errors:
@@ -316,6 +360,73 @@ def simulate_batch(cases, *, workers=1, **options):
             + "\n  - ".join(str(e) for e in errors)
         )
     return [f.result() for f in futures]
+
+
+class OpenFASTEngine:
+    """OpenFAST behind the common engine interface (:func:`fowtwin.engines.get_engine`).
+
+    Parameters
+    ----------
+    **settings
+        Config-style keys of :meth:`OpenFASTSettings.from_config` (``tmd_mass`` required).
+
+    Raises
+    ------
+    TypeError
+        For an unknown or missing setting (the message lists the valid ones).
+    """
+
+    name = "openfast"
+
+    def __init__(self, **settings):
+        self.settings = OpenFASTSettings.from_config(**settings)
+
+    @property
+    def version(self):
+        """``openfast -v`` of the executable."""
+        return engine_version(require_executable(self.settings.executable))
+
+    def simulate(self, case):
+        """One case (see :func:`simulate`)."""
+        return simulate(case, self.settings)
+
+    def simulate_batch(self, cases):
+        """Several cases (see :func:`simulate_batch`)."""
+        return simulate_batch(cases, self.settings)
+
+    def simulate_constant(
+        self,
+        elevation,
+        stiffness,
+        damping,
+        *,
+        dt,
+        fidelity,
+        channels=None,
+        name="constant",
+    ):
+        """P constant K/C sets on one record: one case each, from rest.
+
+        Returns
+        -------
+        xarray.Dataset
+            The channels (default all :data:`~fowtwin.engines.CHANNELS`) on (``case``,
+            ``time``).
+        """
+        cases = [
+            Case(
+                elevation=elevation,
+                schedule=constant_schedule(k, c),
+                fidelity=fidelity,
+                dt=dt,
+                name="constant",
+            )
+            for k, c in zip(
+                np.atleast_2d(stiffness), np.atleast_2d(damping), strict=True
+            )
+        ]
+        names = list(CHANNELS if channels is None else channels)
+        return xr.concat([r[names] for r in self.simulate_batch(cases)], dim="case")
 
 
 def config_problems(config):

@@ -11,7 +11,15 @@ and §9)::
 
 The deck is read once with ``openfast_io``'s reader and written per case with its writer; the
 values fowtwin changes are applied as plain ``fst_vt`` edits from the YAML fragments and from
-the case (time step, duration, wave file, TMD masses, K and C).
+the case (time step, duration, wave file, TMD masses, K and C). The plain files fowtwin
+writes itself (elevation, schedule) are in :mod:`fowtwin.engines.openfast_files`.
+
+Start-up cost: ``openfast_io`` needs ``rosco.toolbox.utilities`` only to read and write the
+ROSCO ``DISCON.IN`` file, and that module imports all of WISDEM (5-10 s per process). So the
+base deck is read once per work folder and kept as a pickle (:func:`base_deck`, keyed by the
+deck's and templates' files and the package versions), each distinct DISCON file is rendered
+once and copied afterwards (:class:`_CaseWriter`), and the writer is imported without rosco:
+a job then starts in well under a second.
 
 TMD mass bookkeeping (surrogate-design note §2, option A): the TMD masses are taken out of the
 platform ballast so that, with the TMDs locked, the system is exactly the base deck
@@ -25,12 +33,19 @@ import contextlib
 import copy
 import functools
 import hashlib
+import importlib.metadata
 import io
 import json
 import logging
 import math
 import os
+import pickle
+import re
+import shutil
+import sys
+import tempfile
 import threading
+import types
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -39,28 +54,27 @@ import yaml
 
 from fowtwin.deck import base_deck_dir, deck_file, failing_file, rosco_discon_library
 from fowtwin.engines import CHANNELS, TMDS
+from fowtwin.engines.openfast_files import (
+    elevation_file_rows,
+    schedule_rows,
+    stc_group_index,
+    validate_elevation_file,
+    write_elevation_file,
+    write_schedule_file,
+)
 from fowtwin.errors import DeckError
 
 __all__ = [
     "DECK_ROOT",
-    "STC_GROUP_BASE",
-    "STC_GROUP_STRIDE",
     "TEMPLATES_DIR",
     "DEFAULT_STC_FILES",
     "DeckSettings",
     "ballast_without_tmds",
+    "base_deck",
     "deck_gravity",
-    "elevation_file_rows",
     "output_channels",
-    "read_elevation_file",
-    "schedule_rows",
-    "stc_group_index",
     "tmd_positions",
-    "validate_elevation_file",
-    "wave_steps",
     "write_case_deck",
-    "write_elevation_file",
-    "write_schedule_file",
 ]
 
 logger = logging.getLogger(__name__)
@@ -79,11 +93,6 @@ DECK_ROOT = "case"
 #: to the UMaineSemi folder; the surrogate reads the same files, surrogate-design note §6).
 DEFAULT_STC_FILES = tuple(f"StC-Force-Col{n}.dat" for n in TMDS)
 
-#: avrSWAP layout of StC control groups in OpenFAST v5.0.0 (``BladedInterface_EX.f90``):
-#: group g occupies records ``STC_GROUP_BASE + STC_GROUP_STRIDE (g - 1) + 1 ... + 25``.
-STC_GROUP_BASE = 2800
-STC_GROUP_STRIDE = 25
-_STIFFNESS_Z, _DAMPING_Z = 9, 12  # record offsets of K_Z and C_Z inside a group
 
 #: OpenFAST module that owns each harvested channel (OutList placement).
 _CHANNEL_MODULE = {
@@ -110,9 +119,6 @@ _FULL_EXTRA_CHANNELS = ("PtfmSway", "PtfmRoll", "PtfmYaw")
 #: 4 uncompressed float64 .outb (channel names cut at 10 characters).
 OUTPUT_FORMATS = {"text": 1, "compressed": 2, "binary": 4}
 
-#: Small primes OpenFAST's PSF() uses to size its wave FFT (``NWTC_Num.f90``).
-_PSF_PRIMES = (2, 3, 5, 7, 11, 13, 17, 19, 23)
-
 
 @dataclass(frozen=True)
 class DeckSettings:
@@ -134,7 +140,7 @@ class DeckSettings:
         SeaState ``WvLowCOff``/``WvHiCOff`` applied to the supplied elevation; ``None`` for the
         high cut-off means the Nyquist frequency pi/WaveDT. [rad s-1]
     tmd_mass : float
-        Mass of each hull TMD (taken out of the platform ballast). [kg]
+        Mass of each hull TMD (taken out of the platform ballast; required). [kg]
     stc_files : tuple of str or None
         StC files that give the TMD positions (see :func:`tmd_positions`).
     deck_dir : str or None
@@ -143,6 +149,7 @@ class DeckSettings:
         Folder of the YAML/StC fragments; ``None`` = :data:`TEMPLATES_DIR`.
     """
 
+    tmd_mass: float
     dt_full: float = 0.025
     dt_simplified: float = 0.05
     second_order: bool = True
@@ -150,7 +157,6 @@ class DeckSettings:
     output_format: str = "binary"
     wave_low_cutoff: float = 0.0
     wave_high_cutoff: float | None = None
-    tmd_mass: float = 686000.0
     stc_files: tuple[str, ...] | None = None
     deck_dir: str | None = None
     templates_dir: str | None = None
@@ -196,27 +202,6 @@ class DeckSettings:
 
 
 # --- pure helpers ----------------------------------------------------------------------------
-
-
-def stc_group_index(groups=TMDS):
-    """avrSWAP records ROSCO writes for the Z stiffness and damping of StC groups.
-
-    Parameters
-    ----------
-    groups : iterable of int
-        StC control groups (``StC_CChan``), 1-based.
-
-    Returns
-    -------
-    list of int
-        ``[K_Z(g1), C_Z(g1), K_Z(g2), C_Z(g2), ...]``, e.g. 2809 2812 2834 2837 2859 2862 for
-        groups 1..3 (v5.0.0: 25 records per group after record 2800).
-    """
-    out = []
-    for g in groups:
-        base = STC_GROUP_BASE + STC_GROUP_STRIDE * (int(g) - 1)
-        out += [base + _STIFFNESS_Z, base + _DAMPING_Z]
-    return out
 
 
 def ballast_without_tmds(
@@ -350,121 +335,6 @@ def tmd_positions(stc_files=None, deck_dir=None):
     return np.array(out)
 
 
-def _psf(n):
-    """Smallest number >= n that factors into primes <= 23 (OpenFAST's ``PSF``)."""
-    n = max(int(n), 1)
-    while True:
-        r = n
-        for p in _PSF_PRIMES:
-            while r % p == 0:
-                r //= p
-        if r == 1:
-            return n
-        n += 1
-
-
-def wave_steps(tmax, wave_dt):
-    """Number N of wave steps of the SeaState FFT grid for a run of ``tmax``.
-
-    N is even, N/2 is a product of primes <= 23 (so OpenFAST keeps it unchanged), and
-    (N - 0.5) WaveDT >= TMax, so that ``WaveTMax = (N - 0.5) WaveDT`` is at least ``TMax`` and
-    OpenFAST's ``ceil(WaveTMax/WaveDT)`` gives back N while the file's last time N WaveDT
-    exceeds WaveTMax by half a step (no single-precision round-off can make it shorter).
-
-    Parameters
-    ----------
-    tmax : float
-        Simulated time. [s]
-    wave_dt : float
-        Wave time step. [s]
-
-    Returns
-    -------
-    int
-        N; the elevation file holds N + 1 rows, t = 0 ... N WaveDT.
-    """
-    n_min = math.ceil(tmax / wave_dt + 0.5 - 1e-9)
-    return 2 * _psf(math.ceil(n_min / 2))
-
-
-def elevation_file_rows(elevation, tmax):
-    """The (time, elevation) rows of a WaveMod-5 ``.Elev`` file for a run of ``tmax``.
-
-    Parameters
-    ----------
-    elevation : xarray.DataArray
-        Wave elevation on a uniform ``time`` coordinate starting at 0. [m]
-    tmax : float
-        Simulated time. [s]
-
-    Returns
-    -------
-    rows : numpy.ndarray, shape (N + 1, 2)
-        Time [s] and elevation [m]; samples past the record are 0 (they lie after TMax).
-    wave_dt : float
-        Step of the record. [s]
-    wave_tmax : float
-        ``WaveTMax`` for the SeaState file, (N - 0.5) WaveDT. [s]
-    """
-    t = np.asarray(elevation["time"].values, dtype=float)
-    eta = np.asarray(elevation.values, dtype=float)
-    wave_dt = float((t[-1] - t[0]) / (t.size - 1))
-    n = wave_steps(tmax, wave_dt)
-    values = np.zeros(n + 1)
-    m = min(n + 1, eta.size)
-    values[:m] = eta[:m]
-    if eta.size < n + 1:
-        logger.info(
-            "wave record (%d samples) padded with %d zero samples after TMax = %g s to the "
-            "FFT grid of OpenFAST (N = %d)",
-            eta.size,
-            n + 1 - eta.size,
-            tmax,
-            n,
-        )
-    rows = np.column_stack([np.arange(n + 1) * wave_dt, values])
-    return rows, wave_dt, (n - 0.5) * wave_dt
-
-
-def schedule_rows(schedule, *, tmax, hold):
-    """Rows ``time K1 C1 K2 C2 K3 C3`` of a ROSCO open-loop file for a piecewise-constant schedule.
-
-    ROSCO interpolates linearly between breakpoints and holds the last row. Each switch at
-    t_i > 0 is therefore written as two breakpoints, (t_i - hold, old values) and
-    (t_i, new values), so the commanded values are exactly piecewise constant at every
-    controller call that is at least ``hold`` away from a switch.
-
-    Parameters
-    ----------
-    schedule : xarray.Dataset
-        ``stiffness`` [N m-1] and ``damping`` [N s m-1] on (``time``, ``tmd``).
-    tmax : float
-        Simulated time; switches after it are dropped. [s]
-    hold : float
-        Lead of the duplicated breakpoint, less than the controller step. [s]
-
-    Returns
-    -------
-    numpy.ndarray, shape (n, 7)
-    """
-    t = np.asarray(schedule["time"].values, dtype=float)
-    k = schedule["stiffness"].transpose("time", "tmd").values
-    c = schedule["damping"].transpose("time", "tmd").values
-    kc = np.stack([k, c], axis=-1).reshape(t.size, -1)  # K1 C1 K2 C2 K3 C3
-    keep = t <= tmax
-    t, kc = t[keep], kc[keep]
-    if t.size > 1 and np.any(np.diff(t) <= hold):
-        raise DeckError(
-            f"schedule switches closer than {hold} s (the controller step) cannot be "
-            "represented; coarsen the schedule"
-        )
-    rows = [np.concatenate([[t[0]], kc[0]])]
-    for i in range(1, t.size):
-        rows.append(np.concatenate([[t[i] - hold], kc[i - 1]]))
-        rows.append(np.concatenate([[t[i]], kc[i]]))
-    return np.array(rows)
-
-
 def output_channels(fidelity):
     """Channels a case of ``fidelity`` writes.
 
@@ -473,155 +343,6 @@ def output_channels(fidelity):
     """
     extra = _FULL_EXTRA_CHANNELS if fidelity == "full" else ()
     return CHANNELS + _TMD_AXIS_CHANNELS + extra
-
-
-# --- files -----------------------------------------------------------------------------------
-
-
-def write_elevation_file(rows, path):
-    """Write a WaveMod-5 ``.Elev`` file: a two-line header, two columns, no blank line.
-
-    Parameters
-    ----------
-    rows : numpy.ndarray, shape (n, 2)
-        Time [s] and elevation [m].
-    path : str or path-like
-        File name, ending in ``.Elev``.
-
-    Returns
-    -------
-    pathlib.Path
-    """
-    path = Path(path)
-    body = "\n".join(f"{t:.6f} {e:.7e}" for t, e in rows)
-    path.write_text("Time Elevation\n(s) (m)\n" + body + "\n", encoding="ascii")
-    return path
-
-
-def read_elevation_file(path):
-    """Parse a ``.Elev`` file the way SeaState does and return its data rows.
-
-    Header lines are the leading lines that contain a word that is not a number; after the
-    first data line every line must hold exactly two numbers (a blank line counts as a data
-    line with no column).
-
-    Returns
-    -------
-    numpy.ndarray, shape (n, 2)
-
-    Raises
-    ------
-    DeckError
-        On a text or blank line among the data, a row without exactly two columns, or fewer
-        than two rows.
-    """
-    path = Path(path)
-    text = path.read_text(encoding="ascii")
-    lines = text.split("\n")
-    if text.endswith("\n"):
-        lines = lines[:-1]  # the last line's terminator does not start another line
-    rows, in_data = [], False
-    for lineno, line in enumerate(lines, start=1):
-        words = line.split()
-        numeric = bool(words) and all(_is_number(w) for w in words)
-        if not in_data and not numeric and words:
-            continue  # header line
-        if not in_data and not words:
-            raise DeckError(f"{path}:{lineno}: blank line before the data")
-        in_data = True
-        if not numeric:
-            raise DeckError(
-                f"{path}:{lineno}: {'blank line' if not words else 'text line'} among the data "
-                "(OpenFAST aborts: every data line needs exactly 2 columns)"
-            )
-        if len(words) != 2:
-            raise DeckError(
-                f"{path}:{lineno}: {len(words)} columns, OpenFAST needs exactly 2"
-            )
-        rows.append([float(w) for w in words])
-    if len(rows) < 2:
-        raise DeckError(f"{path}: needs at least 2 data rows, has {len(rows)}")
-    return np.array(rows)
-
-
-def _is_number(word):
-    try:
-        float(word.replace("D", "E").replace("d", "e"))
-    except ValueError:
-        return False
-    return True
-
-
-def validate_elevation_file(path, *, wave_dt, wave_tmax, tmax):
-    """Check a ``.Elev`` file against every rule OpenFAST's SeaState applies (note §1).
-
-    Parameters
-    ----------
-    path : str or path-like
-        The file.
-    wave_dt : float
-        ``WaveDT`` of the SeaState file. [s]
-    wave_tmax : float
-        ``WaveTMax`` of the SeaState file. [s]
-    tmax : float
-        ``TMax`` of the run. [s]
-
-    Returns
-    -------
-    numpy.ndarray, shape (n, 2)
-        The data rows.
-
-    Raises
-    ------
-    DeckError
-        Naming the first rule broken: layout (see :func:`read_elevation_file`), file step vs
-        WaveDT (0.001 s tolerance), file length vs WaveTMax, WaveTMax vs TMax, non-uniform or
-        non-finite data, or a grid that OpenFAST would resize (it would pad with zeros or drop
-        samples).
-    """
-    rows = read_elevation_file(path)
-    t = rows[:, 0].astype(np.float32).astype(float)  # SeaState reads single precision
-    if not np.all(np.isfinite(rows)):
-        raise DeckError(f"{path}: NaN or Inf in the data")
-    n_steps = rows.shape[0] - 1
-    file_dt = (t[-1] - t[0]) / n_steps
-    if abs(file_dt - wave_dt) > 0.001:
-        raise DeckError(
-            f"{path}: time step {file_dt:.6g} s differs from WaveDT = {wave_dt} s by more "
-            "than 0.001 s"
-        )
-    if not np.allclose(np.diff(rows[:, 0]), wave_dt, rtol=0, atol=1e-5):
-        raise DeckError(
-            f"{path}: times are not uniform (OpenFAST assumes a uniform step)"
-        )
-    if wave_tmax > t[-1] - t[0]:
-        raise DeckError(
-            f"{path}: covers {t[-1] - t[0]:.6g} s, less than WaveTMax = {wave_tmax} s"
-        )
-    if tmax > wave_tmax:
-        raise DeckError(f"WaveTMax = {wave_tmax} s is shorter than TMax = {tmax} s")
-    n = math.ceil(np.float32(wave_tmax) / np.float32(wave_dt))
-    n += n % 2
-    n = 2 * _psf(n // 2)
-    if n != n_steps:
-        raise DeckError(
-            f"{path}: {n_steps} steps, but OpenFAST resizes its wave grid to N = {n} "
-            "(it would pad with zeros or drop samples); use wave_steps() to size the file"
-        )
-    return rows
-
-
-def write_schedule_file(rows, path):
-    """Write a ROSCO open-loop file: ``!`` comment lines, then ``time K1 C1 K2 C2 K3 C3``."""
-    path = Path(path)
-    header = (
-        "! fowtwin hull-TMD schedule for ROSCO open-loop structural control (StC_Mode 2)\n"
-        "! time [s], then stiffness K [N/m] and damping C [N s/m] of TMDs 1, 2, 3\n"
-        "! Time K1 C1 K2 C2 K3 C3\n"
-    )
-    body = "\n".join(" ".join(f"{v:.10e}" for v in row) for row in rows)
-    path.write_text(header + body + "\n", encoding="ascii")
-    return path
 
 
 # --- base deck and templates -----------------------------------------------------------------
@@ -645,9 +366,8 @@ def _template(templates_dir, name):
     return data
 
 
-@functools.cache
-def _base_deck(deck_dir, templates_dir):
-    """(fst_vt, StC template vt) of the base deck, read once per process."""
+def _read_base_deck(deck_dir, templates_dir):
+    """(fst_vt, StC template vt) of the base deck, read with openfast_io (imports rosco)."""
     from openfast_io.FAST_reader import InputReader_OpenFAST
 
     fst = deck_file(deck_dir)
@@ -677,11 +397,211 @@ def _base_deck(deck_dir, templates_dir):
     return reader.fst_vt, stc
 
 
-def deck_gravity(settings=None):
+#: A relative path out of the deck folder inside a deck input file (``"../x/y.dat"``).
+_OUTSIDE_PATH = re.compile(r"""["']?((?:\.\./)+[^\s"',]+)""")
+
+
+def _deck_files(folder):
+    """Every file the base deck in ``folder`` can read: the folder's own (recursively) and
+    those its text input files name through ``../`` paths (the UMaineSemi deck shares its
+    blade, tower and airfoil files with the sibling ``IEA-15-240-RWT`` folder)."""
+    own = sorted(p for p in folder.rglob("*") if p.is_file())
+    outside = set()
+    for path in own:
+        if path.suffix.lower() not in (".fst", ".dat", ".in", ".txt", ".yaml"):
+            continue
+        if path.stat().st_size > 1_000_000:
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        for ref in _OUTSIDE_PATH.findall(text):
+            target = (path.parent / ref).resolve()
+            if target.is_file():
+                outside.add(target)
+            elif target.is_dir():
+                outside.update(p for p in target.rglob("*") if p.is_file())
+    return own + sorted(outside)
+
+
+def _deck_key(deck_dir, templates_dir):
+    """Digest of everything the read base deck depends on: its files
+    (:func:`_deck_files`) and the templates by path, size and modification time, and the
+    versions of openfast_io, rosco and fowtwin."""
+    from fowtwin import __version__
+
+    h = hashlib.sha256()
+    folder = base_deck_dir(deck_dir)
+    templates = sorted(
+        p for p in _templates_dir(templates_dir).iterdir() if p.is_file()
+    )
+    for path in _deck_files(folder) + templates:
+        st = path.stat()
+        h.update(f"{path}|{st.st_size}|{st.st_mtime_ns}\n".encode())
+    for dist in ("openfast_io", "rosco"):
+        try:
+            h.update(importlib.metadata.version(dist).encode())
+        except importlib.metadata.PackageNotFoundError:
+            h.update(b"-")
+    h.update(__version__.encode())
+    return h.hexdigest()[:20]
+
+
+_BASE_DECKS: dict = {}
+
+
+def base_deck(deck_dir=None, templates_dir=None, cache_dir=None):
+    """(fst_vt, StC template vt) of the base deck: read once per process, and once per
+    ``cache_dir`` across processes (a pickle named by :func:`_deck_key`).
+
+    Parameters
+    ----------
+    deck_dir, templates_dir : str, optional
+        As :class:`DeckSettings`.
+    cache_dir : str or path-like, optional
+        Folder of the pickled deck (created); ``None`` = no cache across processes.
+
+    Returns
+    -------
+    (dict, dict)
+        Never modify them; :func:`write_case_deck` works on a deep copy.
+
+    Raises
+    ------
+    DeckError
+        If the deck or the templates cannot be read.
+    """
+    key = _deck_key(deck_dir, templates_dir)
+    if key in _BASE_DECKS:
+        return _BASE_DECKS[key]
+    path = None if cache_dir is None else Path(cache_dir) / f"base_deck_{key}.pickle"
+    deck = None
+    if path is not None and path.is_file():
+        try:
+            deck = pickle.loads(path.read_bytes())
+        except (OSError, pickle.UnpicklingError, EOFError, AttributeError) as err:
+            logger.warning("ignoring unreadable deck cache %s (%s)", path, err)
+    if deck is None:
+        vt, stc = _read_base_deck(deck_dir, templates_dir)
+        # rosco's rotor-performance objects as plain namespaces: unpickling them must not
+        # import rosco (only their attributes are used, by :func:`_render_discon`)
+        discon = vt["DISCON_in"]
+        for key in ("Cp", "Ct", "Cq"):
+            if not isinstance(discon.get(key), (types.SimpleNamespace, type(None))):
+                discon[key] = types.SimpleNamespace(**vars(discon[key]))
+        data = pickle.dumps((vt, stc), protocol=pickle.HIGHEST_PROTOCOL)
+        deck = pickle.loads(data)  # the structure every later process gets
+        if path is not None:
+            _write_atomic(path, data)
+    _BASE_DECKS[key] = deck
+    return deck
+
+
+def _write_atomic(path, data):
+    """Write bytes to ``path`` through a temporary file in its folder (no reader sees a
+    partial file; concurrent writers of the same content are harmless)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "wb") as fh:
+        fh.write(data)
+    os.replace(tmp, path)
+
+
+def deck_gravity(deck_dir=None, templates_dir=None, cache_dir=None):
     """Gravitational acceleration of the base deck's ``.fst`` (``Gravity``). [m s-2]"""
-    settings = settings or DeckSettings()
-    vt, _ = _base_deck(settings.deck_dir, settings.templates_dir)
+    vt, _ = base_deck(deck_dir, templates_dir, cache_dir)
     return float(vt["Fst"]["Gravity"])
+
+
+# --- writing ---------------------------------------------------------------------------------
+
+
+def _writer_class():
+    """``openfast_io``'s ``InputWriter_OpenFAST``, imported without ``rosco.toolbox``.
+
+    The writer module imports ``rosco.toolbox.utilities`` (and with it WISDEM) only to
+    render DISCON.IN; fowtwin renders that file itself (:class:`_CaseWriter`), so the import
+    is blocked while the module loads (``None`` in ``sys.modules`` makes it fail, and
+    openfast_io then skips its DISCON step). If rosco is already loaded it is used as is.
+    """
+    name = "rosco.toolbox.utilities"
+    if "openfast_io.FAST_writer" not in sys.modules and name not in sys.modules:
+        sys.modules[name] = None
+        try:
+            from openfast_io.FAST_writer import InputWriter_OpenFAST
+        finally:
+            del sys.modules[name]
+    from openfast_io.FAST_writer import InputWriter_OpenFAST
+
+    return InputWriter_OpenFAST
+
+
+def _render_discon(discon, folder):
+    """Write ``case_DISCON.IN`` and ``case_Cp_Ct_Cq.txt`` of the DISCON inputs into
+    ``folder`` with rosco's writer (as openfast_io's ``write_DISCON_in`` does)."""
+    from rosco.toolbox import utilities as rosco_utilities
+
+    turbine = type("Turbine", (), {})()
+    for attr, key in (
+        ("v_rated", "v_rated"),
+        ("Cp", "Cp"),
+        ("Ct", "Ct"),
+        ("Cq", "Cq"),
+        ("Cp_table", "Cp_table"),
+        ("Ct_table", "Ct_table"),
+        ("Cq_table", "Cq_table"),
+        ("pitch_initial_rad", "Cp_pitch_initial_rad"),
+        ("TSR_initial", "Cp_TSR_initial"),
+    ):
+        setattr(turbine, attr, discon[key])
+    turbine.TurbineName = "OpenFAST_IO Turbine"
+    controller = type("Controller", (), {})()
+    perf = discon["PerfFileName"]
+    rosco_utilities.write_rotor_performance(
+        turbine, txt_filename=str(Path(folder) / perf)
+    )
+    rosco_utilities.write_DISCON(
+        turbine,
+        controller,
+        param_file=str(Path(folder) / f"{DECK_ROOT}_DISCON.IN"),
+        txt_filename=perf,
+        rosco_vt=discon,
+    )
+
+
+def _discon_files(discon, cache_dir):
+    """Folder holding the rendered DISCON files of ``discon`` (rendered once per
+    distinct content into ``cache_dir``)."""
+    key = hashlib.sha256(pickle.dumps(discon, protocol=4)).hexdigest()[:20]
+    root = Path(cache_dir)
+    root.mkdir(parents=True, exist_ok=True)
+    folder = root / f"discon_{key}"
+    if not (folder / f"{DECK_ROOT}_DISCON.IN").is_file():
+        tmp = Path(tempfile.mkdtemp(dir=root, prefix=".discon_"))
+        with _STDOUT_LOCK, contextlib.redirect_stdout(io.StringIO()):
+            _render_discon(discon, tmp)
+        try:
+            os.replace(tmp, folder)
+        except OSError:  # another job rendered it first
+            shutil.rmtree(tmp, ignore_errors=True)
+    return folder
+
+
+def _write_deck_files(vt, case_dir, cache_dir):
+    """Write every input file of ``vt`` into ``case_dir`` (openfast_io's writer, with the
+    DISCON files copied from :func:`_discon_files`)."""
+    writer = _writer_class()()
+    writer.fst_vt = vt
+    writer.FAST_runDirectory = str(case_dir)
+    writer.FAST_namingOut = DECK_ROOT
+    # the names openfast_io's own DISCON step sets, then the files it would write
+    vt["ServoDyn"]["DLL_InFile"] = f"{DECK_ROOT}_DISCON.IN"
+    vt["DISCON_in"]["PerfFileName"] = f"{DECK_ROOT}_Cp_Ct_Cq.txt"
+    source = _discon_files(vt["DISCON_in"], cache_dir)
+    for path in source.iterdir():
+        shutil.copyfile(path, Path(case_dir) / path.name)
+    writer.write_DISCON_in = lambda: None  # done above (rosco's writer is not loaded)
+    chatter = io.StringIO()
+    with _STDOUT_LOCK, contextlib.redirect_stdout(chatter):
+        writer.execute()
 
 
 def _apply(vt, overrides, source):
@@ -708,82 +628,24 @@ def _set_outlist(vt, channels):
         vt["outlist"].setdefault(module, {})[name] = True
 
 
-def write_case_deck(case, case_dir, settings=None):
-    """Write the OpenFAST deck of one case into ``case_dir``.
-
-    Parameters
-    ----------
-    case : fowtwin.engines.Case
-        The case (elevation, TMD schedule, fidelity, output step, duration).
-    case_dir : str or path-like
-        Folder for the deck (created).
-    settings : DeckSettings, optional
-        Engine settings; defaults to :class:`DeckSettings()`.
-
-    Returns
-    -------
-    pathlib.Path
-        The ``.fst`` file.
-
-    Raises
-    ------
-    DeckError
-        If the case's output step is not a whole multiple of the fidelity's integration step,
-        a template is malformed, or a generated file breaks an OpenFAST rule.
-    """
-    from openfast_io.FAST_writer import InputWriter_OpenFAST
-
-    settings = settings or DeckSettings()
-    case_dir = Path(case_dir)
-    case_dir.mkdir(parents=True, exist_ok=True)
-    base_vt, stc_template = _base_deck(settings.deck_dir, settings.templates_dir)
-    vt = copy.deepcopy(base_vt)
-    tdir = settings.templates_dir
-
-    dt = settings.glue_dt(case.fidelity)
+def _check_steps(case, dt):
+    """Raise unless the case's output step and duration fit the integration step."""
     ratio = case.dt / dt
     if not (ratio >= 1 - 1e-9 and abs(ratio - round(ratio)) < 1e-6):
         raise DeckError(
             f"case {case.name}: output step dt = {case.dt} s must be a whole multiple of the "
             f"{case.fidelity} integration step {dt} s (engine.openfast.{case.fidelity}.dt)"
         )
-    tmax = case.tmax
-    steps = tmax / case.dt
+    steps = case.tmax / case.dt
     if abs(steps - round(steps)) > 1e-6:
         raise DeckError(
-            f"case {case.name}: duration {tmax} s must be a whole multiple of the output step "
-            f"dt = {case.dt} s (OpenFAST's last output would fall short of TMax)"
+            f"case {case.name}: duration {case.tmax} s must be a whole multiple of the "
+            f"output step dt = {case.dt} s (OpenFAST's last output would fall short of TMax)"
         )
 
-    _apply(vt, _template(tdir, "common.yaml"), "common.yaml")
-    if not settings.wind:
-        _apply(vt, _template(tdir, "waves_only.yaml"), "waves_only.yaml")
-    if case.fidelity == "simplified":
-        _apply(vt, _template(tdir, "simplified.yaml"), "simplified.yaml")
-    _apply(vt, _template(tdir, "external_waves.yaml"), "external_waves.yaml")
 
-    fst = vt["Fst"]
-    fst.update(
-        TMax=tmax,
-        DT=dt,
-        DT_Out=case.dt,
-        OutFileFmt=OUTPUT_FORMATS[settings.output_format],
-    )
-
-    # waves: WaveMod 5 file next to the SeaState file
-    rows, wave_dt, wave_tmax = elevation_file_rows(case.elevation, tmax)
-    high = settings.wave_high_cutoff
-    vt["SeaState"].update(
-        WvKinFile=DECK_ROOT,
-        WaveDT=wave_dt,
-        WaveTMax=wave_tmax,
-        WvLowCOff=settings.wave_low_cutoff,
-        WvHiCOff=math.pi / wave_dt if high is None else high,
-    )
-    if not settings.second_order:
-        vt["HydroDyn"].update(MnDrift=0, NewmanApp=0, DiffQTF=0, SumQTF=0)
-
-    # hydrodynamic data: linked, not copied
+def _link_hydro_data(vt, case_dir, settings):
+    """Point HydroDyn at the base deck's HydroData through a symbolic link (not copied)."""
     pot = [Path(p) for p in vt["HydroDyn"]["PotFile"]]
     link = case_dir / "HydroData"
     target = base_deck_dir(settings.deck_dir) / "HydroData"
@@ -794,21 +656,25 @@ def write_case_deck(case, case_dir, settings=None):
         link.symlink_to(target, target_is_directory=True)
     vt["HydroDyn"]["PotFile"] = [f"HydroData/{p.name}" for p in pot]
 
-    # ballast: the TMD masses come out of the platform (option A)
-    positions = tmd_positions(settings.stc_files, settings.deck_dir)
+
+def _set_ballast(vt, positions, tmd_mass):
+    """The TMD masses come out of the platform ballast (option A)."""
     ed = vt["ElastoDyn"]
     ed.update(
         ballast_without_tmds(
             ed["PtfmMass"],
             (ed["PtfmCMxt"], ed["PtfmCMyt"], ed["PtfmCMzt"]),
             (ed["PtfmRIner"], ed["PtfmPIner"], ed["PtfmYIner"]),
-            tmd_mass=settings.tmd_mass,
+            tmd_mass=tmd_mass,
             positions=positions,
             products=(ed["PtfmXYIner"], ed["PtfmYZIner"], ed["PtfmXZIner"]),
         )
     )
 
-    # hull TMDs
+
+def _set_tmds(vt, stc_template, case, positions, settings, case_dir, dt):
+    """The three hull StCs at the case's first K and C, and for a schedule ROSCO's
+    open-loop file and StC control groups."""
     sched = case.schedule
     scheduled = sched.sizes["time"] > 1
     k0 = sched["stiffness"].isel(time=0).sel(tmd=list(TMDS)).values
@@ -834,7 +700,11 @@ def write_case_deck(case, case_dir, settings=None):
     vt["ServoDyn"].update(NumSStC=len(stcs), SStCfiles=names)
     vt["ServoDyn"]["DLL_FileName"] = str(rosco_discon_library())
     if scheduled:
-        _apply(vt, _template(tdir, "discon_open_loop.yaml"), "discon_open_loop.yaml")
+        _apply(
+            vt,
+            _template(settings.templates_dir, "discon_open_loop.yaml"),
+            "discon_open_loop.yaml",
+        )
         vt["DISCON_in"].update(
             OL_Filename=f"{DECK_ROOT}_schedule.dat",
             Ind_StructControl=list(range(2, 2 + 2 * len(TMDS))),
@@ -842,19 +712,83 @@ def write_case_deck(case, case_dir, settings=None):
             StC_GroupIndex=stc_group_index(TMDS),
         )
         write_schedule_file(
-            schedule_rows(sched, tmax=tmax, hold=dt / 2),
+            schedule_rows(sched, tmax=case.tmax, hold=dt / 2),
             case_dir / f"{DECK_ROOT}_schedule.dat",
         )
 
+
+def write_case_deck(case, case_dir, settings, cache_dir=None):
+    """Write the OpenFAST deck of one case into ``case_dir``.
+
+    Parameters
+    ----------
+    case : fowtwin.engines.Case
+        The case (elevation, TMD schedule, fidelity, output step, duration).
+    case_dir : str or path-like
+        Folder for the deck (created).
+    settings : DeckSettings
+        Engine settings.
+    cache_dir : str or path-like, optional
+        Folder of the base-deck and DISCON caches shared by the cases of a work folder
+        (see :func:`base_deck`); ``None`` = ``<case_dir>/../.deck_cache``.
+
+    Returns
+    -------
+    pathlib.Path
+        The ``.fst`` file.
+
+    Raises
+    ------
+    DeckError
+        If the case's output step is not a whole multiple of the fidelity's integration step,
+        a template is malformed, or a generated file breaks an OpenFAST rule.
+    """
+    case_dir = Path(case_dir)
+    case_dir.mkdir(parents=True, exist_ok=True)
+    if cache_dir is None:
+        cache_dir = case_dir.resolve().parent / ".deck_cache"
+    base_vt, stc_template = base_deck(
+        settings.deck_dir, settings.templates_dir, cache_dir
+    )
+    vt = copy.deepcopy(base_vt)
+    tdir = settings.templates_dir
+    dt = settings.glue_dt(case.fidelity)
+    _check_steps(case, dt)
+    tmax = case.tmax
+
+    _apply(vt, _template(tdir, "common.yaml"), "common.yaml")
+    if not settings.wind:
+        _apply(vt, _template(tdir, "waves_only.yaml"), "waves_only.yaml")
+    if case.fidelity == "simplified":
+        _apply(vt, _template(tdir, "simplified.yaml"), "simplified.yaml")
+    _apply(vt, _template(tdir, "external_waves.yaml"), "external_waves.yaml")
+    vt["Fst"].update(
+        TMax=tmax,
+        DT=dt,
+        DT_Out=case.dt,
+        OutFileFmt=OUTPUT_FORMATS[settings.output_format],
+    )
+
+    # waves: WaveMod 5 file next to the SeaState file
+    rows, wave_dt, wave_tmax = elevation_file_rows(case.elevation, tmax)
+    high = settings.wave_high_cutoff
+    vt["SeaState"].update(
+        WvKinFile=DECK_ROOT,
+        WaveDT=wave_dt,
+        WaveTMax=wave_tmax,
+        WvLowCOff=settings.wave_low_cutoff,
+        WvHiCOff=math.pi / wave_dt if high is None else high,
+    )
+    if not settings.second_order:
+        vt["HydroDyn"].update(MnDrift=0, NewmanApp=0, DiffQTF=0, SumQTF=0)
+    _link_hydro_data(vt, case_dir, settings)
+
+    positions = tmd_positions(settings.stc_files, settings.deck_dir)
+    _set_ballast(vt, positions, settings.tmd_mass)
+    _set_tmds(vt, stc_template, case, positions, settings, case_dir, dt)
     _set_outlist(vt, output_channels(case.fidelity))
 
-    writer = InputWriter_OpenFAST()
-    writer.fst_vt = vt
-    writer.FAST_runDirectory = str(case_dir)
-    writer.FAST_namingOut = DECK_ROOT
-    chatter = io.StringIO()
-    with _STDOUT_LOCK, contextlib.redirect_stdout(chatter):
-        writer.execute()
+    _write_deck_files(vt, case_dir, cache_dir)
     elev = write_elevation_file(rows, case_dir / f"{DECK_ROOT}.Elev")
     validate_elevation_file(elev, wave_dt=wave_dt, wave_tmax=wave_tmax, tmax=tmax)
     return case_dir / f"{DECK_ROOT}.fst"

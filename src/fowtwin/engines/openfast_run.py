@@ -30,6 +30,7 @@ from fowtwin.io import variable_attrs
 
 __all__ = [
     "ENV_EXECUTABLE",
+    "HarvestSpec",
     "RunResult",
     "engine_version",
     "find_executable",
@@ -292,24 +293,13 @@ def read_output(path):
     return names, units, data
 
 
-def harvest(
-    path,
-    *,
-    channels,
-    tmax,
-    dt_out,
-    offsets=None,
-    max_mean_heave_m=5.0,
-    case_id=None,
-    log_path=None,
-):
-    """Harvest requested channels from an OpenFAST output file into fowtwin's schema.
+@dataclass(frozen=True)
+class HarvestSpec:
+    """What a finished run must contain.
 
-    Parameters
+    Attributes
     ----------
-    path : str or path-like
-        ``.outb`` or ``.out`` file.
-    channels : iterable of str
+    channels : tuple of str
         OpenFAST channel names to harvest (each must be in the variable registry).
     tmax : float
         Simulated time the run had to reach. [s]
@@ -320,6 +310,24 @@ def harvest(
         engine removes the TMDs' static weight from ``SStCn_Fzi`` this way).
     max_mean_heave_m : float
         Largest plausible magnitude of the mean ``PtfmHeave``. [m]
+    """
+
+    channels: tuple
+    tmax: float
+    dt_out: float
+    offsets: dict | None = None
+    max_mean_heave_m: float = 5.0
+
+
+def harvest(path, spec, *, case_id=None, log_path=None):
+    """Harvest requested channels from an OpenFAST output file into fowtwin's schema.
+
+    Parameters
+    ----------
+    path : str or path-like
+        ``.outb`` or ``.out`` file.
+    spec : HarvestSpec
+        Channels, expected length and plausibility limits.
     case_id, log_path : str, optional
         Named in errors.
 
@@ -335,7 +343,7 @@ def harvest(
     EngineError
         If the file is unreadable, stops before TMax or has the wrong number of rows, lacks a
         channel, has an INVALID or unknown unit, holds NaN/Inf, or the mean heave exceeds
-        ``max_mean_heave_m``.
+        ``spec.max_mean_heave_m``.
     """
 
     def fail(reason):
@@ -348,47 +356,59 @@ def harvest(
     if not names or names[0] != "Time":
         raise fail(f"{Path(path).name}: first column is {names[:1]}, not Time")
     time_s = data[:, 0]
-    n_expected = math.ceil(tmax / dt_out - 1e-6) + 1
-    if time_s.size == 0 or abs(time_s[-1] - tmax) > dt_out / 2:
-        last = time_s[-1] if time_s.size else float("nan")
-        raise fail(
-            f"output ends at t = {last:g} s, not TMax = {tmax:g} s (run incomplete)"
-        )
-    if time_s.size != n_expected:
-        raise fail(
-            f"output has {time_s.size} rows, expected {n_expected} (TMax/DT_Out + 1)"
-        )
+    reason = _time_problem(time_s, spec)
+    if reason:
+        raise fail(reason)
     index = {n: i for i, n in enumerate(names)}
     upper = {n.upper(): i for i, n in enumerate(names)}
-    channels = list(channels)
+    channels = list(spec.channels)
     missing = [c for c in channels if c not in index and c.upper() not in upper]
     if missing:
         raise fail(f"output lacks channel(s) {missing}; it has {names[1:]}")
     out = {}
     for name in channels:
         i = index.get(name, upper.get(name.upper()))
-        unit = units[i]
-        if unit.upper() == "INVALID":
-            raise fail(f"channel {name} has unit INVALID (OpenFAST did not compute it)")
-        target = variable_attrs(name)["units"]
-        factor = UNIT_FACTORS.get((unit, target))
-        if factor is None:
-            raise fail(
-                f"channel {name}: cannot convert OpenFAST unit {unit!r} to {target!r}"
-            )
-        values = data[:, i] * factor + (offsets or {}).get(name, 0.0)
-        if not np.all(np.isfinite(values)):
-            bad = int(np.sum(~np.isfinite(values)))
-            raise fail(f"channel {name} has {bad} NaN/Inf value(s)")
-        out[name] = xr.Variable("time", values, attrs={"units": target})
+        values, reason = _convert(name, units[i], data[:, i], spec.offsets)
+        if reason:
+            raise fail(reason)
+        out[name] = values
     if "PtfmHeave" in out:
         mean_heave = float(np.mean(out["PtfmHeave"].values))
-        if abs(mean_heave) > max_mean_heave_m:
+        if abs(mean_heave) > spec.max_mean_heave_m:
             raise fail(
-                f"mean PtfmHeave is {mean_heave:.3g} m, beyond +-{max_mean_heave_m} m "
+                f"mean PtfmHeave is {mean_heave:.3g} m, beyond +-{spec.max_mean_heave_m} m "
                 "(platform lost its support; engine.openfast.max_mean_heave_m)"
             )
-    grid = np.arange(time_s.size) * dt_out
-    if np.max(np.abs(grid - time_s)) > dt_out / 2:
+    grid = np.arange(time_s.size) * spec.dt_out
+    if np.max(np.abs(grid - time_s)) > spec.dt_out / 2:
         raise fail("output times are not on the DT_Out grid")
     return xr.Dataset(out, coords={"time": ("time", grid, {"units": "s"})})
+
+
+def _time_problem(time_s, spec):
+    """Why the output's times do not cover the run, or None."""
+    n_expected = math.ceil(spec.tmax / spec.dt_out - 1e-6) + 1
+    if time_s.size == 0 or abs(time_s[-1] - spec.tmax) > spec.dt_out / 2:
+        last = time_s[-1] if time_s.size else float("nan")
+        return f"output ends at t = {last:g} s, not TMax = {spec.tmax:g} s (run incomplete)"
+    if time_s.size != n_expected:
+        return f"output has {time_s.size} rows, expected {n_expected} (TMax/DT_Out + 1)"
+    return None
+
+
+def _convert(name, unit, column, offsets):
+    """(channel in the registry's unit as an xarray.Variable, None) or (None, reason)."""
+    if unit.upper() == "INVALID":
+        return None, f"channel {name} has unit INVALID (OpenFAST did not compute it)"
+    target = variable_attrs(name)["units"]
+    factor = UNIT_FACTORS.get((unit, target))
+    if factor is None:
+        return (
+            None,
+            f"channel {name}: cannot convert OpenFAST unit {unit!r} to {target!r}",
+        )
+    values = column * factor + (offsets or {}).get(name, 0.0)
+    if not np.all(np.isfinite(values)):
+        bad = int(np.sum(~np.isfinite(values)))
+        return None, f"channel {name} has {bad} NaN/Inf value(s)"
+    return xr.Variable("time", values, attrs={"units": target}), None
