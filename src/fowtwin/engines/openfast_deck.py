@@ -14,12 +14,8 @@ values fowtwin changes are applied as plain ``fst_vt`` edits from the YAML fragm
 the case (time step, duration, wave file, TMD masses, K and C). The plain files fowtwin
 writes itself (elevation, schedule) are in :mod:`fowtwin.engines.openfast_files`.
 
-Start-up cost: ``openfast_io`` needs ``rosco.toolbox.utilities`` only to read and write the
-ROSCO ``DISCON.IN`` file, and that module imports all of WISDEM (5-10 s per process). So the
-base deck is read once per work folder and kept as a pickle (:func:`base_deck`, keyed by the
-deck's and templates' files and the package versions), each distinct DISCON file is rendered
-once and copied afterwards (:class:`_CaseWriter`), and the writer is imported without rosco:
-a job then starts in well under a second.
+Start-up cost: the base deck is read once per work folder and each distinct DISCON file is
+rendered once; the writer runs without rosco (:mod:`fowtwin.engines.openfast_base`).
 
 TMD mass bookkeeping (surrogate-design note §2, option A): the TMD masses are taken out of the
 platform ballast so that, with the TMDs locked, the system is exactly the base deck
@@ -29,31 +25,22 @@ platform ballast so that, with the TMDs locked, the system is exactly the base d
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import functools
 import hashlib
-import importlib.metadata
-import io
 import json
 import logging
 import math
 import os
-import pickle
-import re
-import shutil
-import sys
-import tempfile
-import threading
-import types
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 import yaml
 
-from fowtwin.deck import base_deck_dir, deck_file, failing_file, rosco_discon_library
+from fowtwin.deck import base_deck_dir, rosco_discon_library
 from fowtwin.engines import CHANNELS, TMDS
+from fowtwin.engines.openfast_base import load_base_deck, write_deck_files
 from fowtwin.engines.openfast_files import (
     elevation_file_rows,
     schedule_rows,
@@ -78,10 +65,6 @@ __all__ = [
 ]
 
 logger = logging.getLogger(__name__)
-
-#: openfast_io prints; its output is captured with redirect_stdout, which swaps the global
-#: sys.stdout, so concurrent deck writers (simulate_batch workers) take turns.
-_STDOUT_LOCK = threading.Lock()
 
 #: fowtwin's OpenFAST fragments (repository root ``openfast_templates/``).
 TEMPLATES_DIR = Path(__file__).resolve().parents[3] / "openfast_templates"
@@ -366,143 +349,16 @@ def _template(templates_dir, name):
     return data
 
 
-def _read_base_deck(deck_dir, templates_dir):
-    """(fst_vt, StC template vt) of the base deck, read with openfast_io (imports rosco)."""
-    from openfast_io.FAST_reader import InputReader_OpenFAST
-
-    fst = deck_file(deck_dir)
-    reader = InputReader_OpenFAST()
-    reader.FAST_InputFile = fst.name
-    reader.FAST_directory = str(fst.parent)
-    reader.path2dll = str(rosco_discon_library())
-    chatter = io.StringIO()
-    try:
-        with _STDOUT_LOCK, contextlib.redirect_stdout(chatter):
-            reader.execute()
-            stc = reader.read_StC(
-                str(_templates_dir(templates_dir) / "hull_tmd_StC.dat")
-            )
-    except (OSError, ValueError, IndexError, KeyError, TypeError) as err:
-        where = failing_file(err) or fst
-        raise DeckError(
-            f"{where}: truncated or malformed deck file, openfast_io cannot read it "
-            f"({type(err).__name__}: {err}) (base deck {fst})"
-        ) from err
-    if chatter.getvalue().strip():
-        logger.debug("openfast_io: %s", chatter.getvalue().strip())
-    if "DISCON_in" not in reader.fst_vt or not reader.fst_vt["DISCON_in"]:
-        raise DeckError(
-            f"{fst}: the ROSCO DISCON file could not be read (is rosco installed?)"
-        )
-    return reader.fst_vt, stc
-
-
-#: A relative path out of the deck folder inside a deck input file (``"../x/y.dat"``).
-_OUTSIDE_PATH = re.compile(r"""["']?((?:\.\./)+[^\s"',]+)""")
-
-
-def _deck_files(folder):
-    """Every file the base deck in ``folder`` can read: the folder's own (recursively) and
-    those its text input files name through ``../`` paths (the UMaineSemi deck shares its
-    blade, tower and airfoil files with the sibling ``IEA-15-240-RWT`` folder)."""
-    own = sorted(p for p in folder.rglob("*") if p.is_file())
-    outside = set()
-    for path in own:
-        if path.suffix.lower() not in (".fst", ".dat", ".in", ".txt", ".yaml"):
-            continue
-        if path.stat().st_size > 1_000_000:
-            continue
-        text = path.read_text(encoding="utf-8", errors="replace")
-        for ref in _OUTSIDE_PATH.findall(text):
-            target = (path.parent / ref).resolve()
-            if target.is_file():
-                outside.add(target)
-            elif target.is_dir():
-                outside.update(p for p in target.rglob("*") if p.is_file())
-    return own + sorted(outside)
-
-
-def _deck_key(deck_dir, templates_dir):
-    """Digest of everything the read base deck depends on: its files
-    (:func:`_deck_files`) and the templates by path, size and modification time, and the
-    versions of openfast_io, rosco and fowtwin."""
-    from fowtwin import __version__
-
-    h = hashlib.sha256()
-    folder = base_deck_dir(deck_dir)
-    templates = sorted(
-        p for p in _templates_dir(templates_dir).iterdir() if p.is_file()
-    )
-    for path in _deck_files(folder) + templates:
-        st = path.stat()
-        h.update(f"{path}|{st.st_size}|{st.st_mtime_ns}\n".encode())
-    for dist in ("openfast_io", "rosco"):
-        try:
-            h.update(importlib.metadata.version(dist).encode())
-        except importlib.metadata.PackageNotFoundError:
-            h.update(b"-")
-    h.update(__version__.encode())
-    return h.hexdigest()[:20]
-
-
-_BASE_DECKS: dict = {}
-
-
 def base_deck(deck_dir=None, templates_dir=None, cache_dir=None):
-    """(fst_vt, StC template vt) of the base deck: read once per process, and once per
-    ``cache_dir`` across processes (a pickle named by :func:`_deck_key`).
-
-    Parameters
-    ----------
-    deck_dir, templates_dir : str, optional
-        As :class:`DeckSettings`.
-    cache_dir : str or path-like, optional
-        Folder of the pickled deck (created); ``None`` = no cache across processes.
-
-    Returns
-    -------
-    (dict, dict)
-        Never modify them; :func:`write_case_deck` works on a deep copy.
+    """(fst_vt, StC template vt) of the base deck, read once per process and once per
+    ``cache_dir`` (see :func:`fowtwin.engines.openfast_base.load_base_deck`).
 
     Raises
     ------
     DeckError
         If the deck or the templates cannot be read.
     """
-    key = _deck_key(deck_dir, templates_dir)
-    if key in _BASE_DECKS:
-        return _BASE_DECKS[key]
-    path = None if cache_dir is None else Path(cache_dir) / f"base_deck_{key}.pickle"
-    deck = None
-    if path is not None and path.is_file():
-        try:
-            deck = pickle.loads(path.read_bytes())
-        except (OSError, pickle.UnpicklingError, EOFError, AttributeError) as err:
-            logger.warning("ignoring unreadable deck cache %s (%s)", path, err)
-    if deck is None:
-        vt, stc = _read_base_deck(deck_dir, templates_dir)
-        # rosco's rotor-performance objects as plain namespaces: unpickling them must not
-        # import rosco (only their attributes are used, by :func:`_render_discon`)
-        discon = vt["DISCON_in"]
-        for key in ("Cp", "Ct", "Cq"):
-            if not isinstance(discon.get(key), (types.SimpleNamespace, type(None))):
-                discon[key] = types.SimpleNamespace(**vars(discon[key]))
-        data = pickle.dumps((vt, stc), protocol=pickle.HIGHEST_PROTOCOL)
-        deck = pickle.loads(data)  # the structure every later process gets
-        if path is not None:
-            _write_atomic(path, data)
-    _BASE_DECKS[key] = deck
-    return deck
-
-
-def _write_atomic(path, data):
-    """Write bytes to ``path`` through a temporary file in its folder (no reader sees a
-    partial file; concurrent writers of the same content are harmless)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "wb") as fh:
-        fh.write(data)
-    os.replace(tmp, path)
+    return load_base_deck(deck_dir, _templates_dir(templates_dir), cache_dir)
 
 
 def deck_gravity(deck_dir=None, templates_dir=None, cache_dir=None):
@@ -512,96 +368,6 @@ def deck_gravity(deck_dir=None, templates_dir=None, cache_dir=None):
 
 
 # --- writing ---------------------------------------------------------------------------------
-
-
-def _writer_class():
-    """``openfast_io``'s ``InputWriter_OpenFAST``, imported without ``rosco.toolbox``.
-
-    The writer module imports ``rosco.toolbox.utilities`` (and with it WISDEM) only to
-    render DISCON.IN; fowtwin renders that file itself (:class:`_CaseWriter`), so the import
-    is blocked while the module loads (``None`` in ``sys.modules`` makes it fail, and
-    openfast_io then skips its DISCON step). If rosco is already loaded it is used as is.
-    """
-    name = "rosco.toolbox.utilities"
-    if "openfast_io.FAST_writer" not in sys.modules and name not in sys.modules:
-        sys.modules[name] = None
-        try:
-            from openfast_io.FAST_writer import InputWriter_OpenFAST
-        finally:
-            del sys.modules[name]
-    from openfast_io.FAST_writer import InputWriter_OpenFAST
-
-    return InputWriter_OpenFAST
-
-
-def _render_discon(discon, folder):
-    """Write ``case_DISCON.IN`` and ``case_Cp_Ct_Cq.txt`` of the DISCON inputs into
-    ``folder`` with rosco's writer (as openfast_io's ``write_DISCON_in`` does)."""
-    from rosco.toolbox import utilities as rosco_utilities
-
-    turbine = type("Turbine", (), {})()
-    for attr, key in (
-        ("v_rated", "v_rated"),
-        ("Cp", "Cp"),
-        ("Ct", "Ct"),
-        ("Cq", "Cq"),
-        ("Cp_table", "Cp_table"),
-        ("Ct_table", "Ct_table"),
-        ("Cq_table", "Cq_table"),
-        ("pitch_initial_rad", "Cp_pitch_initial_rad"),
-        ("TSR_initial", "Cp_TSR_initial"),
-    ):
-        setattr(turbine, attr, discon[key])
-    turbine.TurbineName = "OpenFAST_IO Turbine"
-    controller = type("Controller", (), {})()
-    perf = discon["PerfFileName"]
-    rosco_utilities.write_rotor_performance(
-        turbine, txt_filename=str(Path(folder) / perf)
-    )
-    rosco_utilities.write_DISCON(
-        turbine,
-        controller,
-        param_file=str(Path(folder) / f"{DECK_ROOT}_DISCON.IN"),
-        txt_filename=perf,
-        rosco_vt=discon,
-    )
-
-
-def _discon_files(discon, cache_dir):
-    """Folder holding the rendered DISCON files of ``discon`` (rendered once per
-    distinct content into ``cache_dir``)."""
-    key = hashlib.sha256(pickle.dumps(discon, protocol=4)).hexdigest()[:20]
-    root = Path(cache_dir)
-    root.mkdir(parents=True, exist_ok=True)
-    folder = root / f"discon_{key}"
-    if not (folder / f"{DECK_ROOT}_DISCON.IN").is_file():
-        tmp = Path(tempfile.mkdtemp(dir=root, prefix=".discon_"))
-        with _STDOUT_LOCK, contextlib.redirect_stdout(io.StringIO()):
-            _render_discon(discon, tmp)
-        try:
-            os.replace(tmp, folder)
-        except OSError:  # another job rendered it first
-            shutil.rmtree(tmp, ignore_errors=True)
-    return folder
-
-
-def _write_deck_files(vt, case_dir, cache_dir):
-    """Write every input file of ``vt`` into ``case_dir`` (openfast_io's writer, with the
-    DISCON files copied from :func:`_discon_files`)."""
-    writer = _writer_class()()
-    writer.fst_vt = vt
-    writer.FAST_runDirectory = str(case_dir)
-    writer.FAST_namingOut = DECK_ROOT
-    # the names openfast_io's own DISCON step sets, then the files it would write
-    vt["ServoDyn"]["DLL_InFile"] = f"{DECK_ROOT}_DISCON.IN"
-    vt["DISCON_in"]["PerfFileName"] = f"{DECK_ROOT}_Cp_Ct_Cq.txt"
-    source = _discon_files(vt["DISCON_in"], cache_dir)
-    for path in source.iterdir():
-        shutil.copyfile(path, Path(case_dir) / path.name)
-    writer.write_DISCON_in = lambda: None  # done above (rosco's writer is not loaded)
-    chatter = io.StringIO()
-    with _STDOUT_LOCK, contextlib.redirect_stdout(chatter):
-        writer.execute()
 
 
 def _apply(vt, overrides, source):
@@ -788,7 +554,7 @@ def write_case_deck(case, case_dir, settings, cache_dir=None):
     _set_tmds(vt, stc_template, case, positions, settings, case_dir, dt)
     _set_outlist(vt, output_channels(case.fidelity))
 
-    _write_deck_files(vt, case_dir, cache_dir)
+    write_deck_files(vt, case_dir, cache_dir, DECK_ROOT)
     elev = write_elevation_file(rows, case_dir / f"{DECK_ROOT}.Elev")
     validate_elevation_file(elev, wave_dt=wave_dt, wave_tmax=wave_tmax, tmax=tmax)
     return case_dir / f"{DECK_ROOT}.fst"
