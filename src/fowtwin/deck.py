@@ -1,7 +1,13 @@
-"""Locate and check the OpenFAST base deck (the IEA-15-240-RWT-UMaineSemi deck of ``rosco``)."""
+"""Locate and check the OpenFAST base deck (the IEA-15-240-RWT-UMaineSemi deck of ``rosco``).
+
+The deck and ROSCO's controller library are found through the ``rosco`` distribution's
+metadata (its list of installed files), without importing rosco: importing its toolbox
+imports all of WISDEM, seconds per process. Look-ups are cached per process.
+"""
 
 from __future__ import annotations
 
+import functools
 import importlib.metadata
 from pathlib import Path
 
@@ -22,7 +28,10 @@ ROSCO_DECK = "Examples/Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi"
 DECK_ROOT = "IEA-15-240-RWT-UMaineSemi"
 
 
+@functools.cache
 def _rosco_file(relpath):
+    """A file of the installed ``rosco`` distribution, found through its metadata (rosco's
+    ``__init__`` is never run: importing rosco's toolbox would import WISDEM)."""
     try:
         dist = importlib.metadata.distribution("rosco")
     except importlib.metadata.PackageNotFoundError as err:
@@ -83,6 +92,7 @@ def deck_file(deck_dir=None):
     return next(folder.glob("*.fst"))
 
 
+@functools.cache
 def rosco_discon_library():
     """Path of ROSCO's controller library ``libdiscon.so`` shipped by the ``rosco`` package.
 

@@ -113,6 +113,25 @@ _DECK_KEYS = (
 )
 
 
+#: Type of each setting that is not None (config values may be ints, lists, paths).
+_TYPES = {
+    "executable": str,
+    "timeout_s": float,
+    "work_dir": str,
+    "max_mean_heave_m": float,
+    "keep_outputs": bool,
+    "workers": int,
+    "second_order": bool,
+    "wind": bool,
+    "wave_low_cutoff": float,
+    "wave_high_cutoff": float,
+    "tmd_mass": float,
+    "stc_files": lambda files: tuple(str(f) for f in files),
+    "deck_dir": str,
+    "templates_dir": str,
+}
+
+
 @dataclass(frozen=True)
 class OpenFASTSettings:
     """Everything the OpenFAST engine needs besides the case.
@@ -165,7 +184,11 @@ class OpenFASTSettings:
             For a deck setting out of range.
         """
         check_settings("openfast", settings, _RUN_KEYS + _DECK_KEYS, ("tmd_mass",))
-        deck = {k: v for k, v in settings.items() if k in _DECK_KEYS}
+        typed = {
+            k: v if v is None or k not in _TYPES else _TYPES[k](v)
+            for k, v in settings.items()
+        }
+        deck = {k: v for k, v in typed.items() if k in _DECK_KEYS}
         for label in ("full", "simplified"):
             section = dict(deck.pop(label, None) or {})
             unknown = set(section) - {"dt"}
@@ -176,26 +199,8 @@ class OpenFASTSettings:
                 )
             if "dt" in section:
                 deck[f"dt_{label}"] = float(section["dt"])
-        for key in ("wave_low_cutoff", "tmd_mass"):
-            if key in deck:
-                deck[key] = float(deck[key])
-        for key in ("second_order", "wind"):
-            if key in deck:
-                deck[key] = bool(deck[key])
-        if deck.get("wave_high_cutoff") is not None:
-            deck["wave_high_cutoff"] = float(deck["wave_high_cutoff"])
-        if deck.get("stc_files") is not None:
-            deck["stc_files"] = tuple(str(f) for f in deck["stc_files"])
-        for key in ("deck_dir", "templates_dir"):
-            if deck.get(key) is not None:
-                deck[key] = str(deck[key])
-        run = {k: v for k, v in settings.items() if k in _RUN_KEYS}
-        if run.get("executable") is not None:
-            run["executable"] = str(run["executable"])
-        run["work_dir"] = str(run.get("work_dir", cls.work_dir))
-        for key in ("timeout_s", "max_mean_heave_m"):
-            if key in run:
-                run[key] = float(run[key])
+        run = {k: v for k, v in typed.items() if k in _RUN_KEYS}
+        run["work_dir"] = str(run.get("work_dir") or cls.work_dir)
         return cls(deck=DeckSettings(**deck), **run)
 
     @property

@@ -372,16 +372,10 @@ def harvest(path, spec, *, case_id=None, log_path=None):
         if reason:
             raise fail(reason)
         out[name] = values
-    if "PtfmHeave" in out:
-        mean_heave = float(np.mean(out["PtfmHeave"].values))
-        if abs(mean_heave) > spec.max_mean_heave_m:
-            raise fail(
-                f"mean PtfmHeave is {mean_heave:.3g} m, beyond +-{spec.max_mean_heave_m} m "
-                "(platform lost its support; engine.openfast.max_mean_heave_m)"
-            )
+    reason = _plausibility_problem(out, time_s, spec)
+    if reason:
+        raise fail(reason)
     grid = np.arange(time_s.size) * spec.dt_out
-    if np.max(np.abs(grid - time_s)) > spec.dt_out / 2:
-        raise fail("output times are not on the DT_Out grid")
     return xr.Dataset(out, coords={"time": ("time", grid, {"units": "s"})})
 
 
@@ -393,6 +387,22 @@ def _time_problem(time_s, spec):
         return f"output ends at t = {last:g} s, not TMax = {spec.tmax:g} s (run incomplete)"
     if time_s.size != n_expected:
         return f"output has {time_s.size} rows, expected {n_expected} (TMax/DT_Out + 1)"
+    return None
+
+
+def _plausibility_problem(out, time_s, spec):
+    """Why the harvested channels are implausible (sinking platform, times off the
+    DT_Out grid), or None."""
+    if "PtfmHeave" in out:
+        mean_heave = float(np.mean(out["PtfmHeave"].values))
+        if abs(mean_heave) > spec.max_mean_heave_m:
+            return (
+                f"mean PtfmHeave is {mean_heave:.3g} m, beyond +-{spec.max_mean_heave_m} m "
+                "(platform lost its support; engine.openfast.max_mean_heave_m)"
+            )
+    grid = np.arange(time_s.size) * spec.dt_out
+    if np.max(np.abs(grid - time_s)) > spec.dt_out / 2:
+        return "output times are not on the DT_Out grid"
     return None
 
 
