@@ -58,6 +58,7 @@ def _fake_openfast(folder):
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
     from test_openfast_runner import FAKE, UNITS
 
+    Path(folder).mkdir(parents=True, exist_ok=True)
     path = Path(folder) / "fake_openfast"
     path.write_text(FAKE.format(python=sys.executable, mode="ok", units=UNITS))
     path.chmod(0o755)

@@ -46,14 +46,15 @@ UNITS = {
 
 FAKE = r"""#!{python}
 import os, signal, struct, sys, time
+
+if sys.argv[1:] == ["-v"]:  # before importing numpy: as fast as the real `openfast -v`
+    print(" OpenFAST-v5.0.0-fake")
+    print(" linked with NWTC Subroutine Library")
+    sys.exit(0)
 import numpy as np
 
 MODE = {mode!r}
 UNITS = {units!r}
-if sys.argv[1:] == ["-v"]:
-    print(" OpenFAST-v5.0.0-fake")
-    print(" linked with NWTC Subroutine Library")
-    sys.exit(0)
 fst = sys.argv[1]
 root = fst[:-4]
 vals = {{}}

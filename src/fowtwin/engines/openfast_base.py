@@ -119,6 +119,7 @@ def _deck_key(deck_dir, templates):
 
 
 _BASE_DECKS: dict = {}
+_KEYS: dict = {}
 
 
 def load_base_deck(deck_dir, templates, cache_dir=None):
@@ -144,7 +145,10 @@ def load_base_deck(deck_dir, templates, cache_dir=None):
     DeckError
         If the deck or the templates cannot be read.
     """
-    key = _deck_key(deck_dir, templates)
+    memo = (deck_dir, str(templates))
+    if memo not in _KEYS:  # the files do not change within a job
+        _KEYS[memo] = _deck_key(deck_dir, templates)
+    key = _KEYS[memo]
     if key in _BASE_DECKS:
         return _BASE_DECKS[key]
     path = None if cache_dir is None else Path(cache_dir) / f"base_deck_{key}.pickle"
