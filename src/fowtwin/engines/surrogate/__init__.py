@@ -194,7 +194,7 @@ def _constant_rest(m, rec, so, k, c, b_eq, rows):
     _prepare(m, Intervals(None, None, k, c, b_eq), np.ones(p, bool), sy)
     for i in range(p):
         one = Intervals([0], [rec.n_steps], k[i : i + 1], c[i : i + 1], b_eq[i])
-        y[i] = run_intervals(m, f, rec.n_steps, one, sy, "rest")
+        y[i] = run_intervals(m, f, one, sy, "rest")
     return y
 
 

@@ -155,15 +155,15 @@ def _mean_setting(iv):
     return k_mean, c_mean
 
 
-def _windowed_drag(m, rec, band, iv, b_eq, window):
+def _windowed_drag(m, rec, band, iv, window):
     """The intervals split at drag windows, each piece with its window's B_eq.
 
     sigma_v per window is the standard deviation, within the window, of the hull velocity
     response at the mean TMD setting and the record-wide B_eq (a first-order correction
-    for records whose sea state changes).
+    for records whose sea state changes); ``iv.drag`` is that record-wide B_eq (3, 3).
     """
     k_mean, c_mean = _mean_setting(iv)
-    q, _u = _solve_fd(m, band.w, band.spec, k_mean, c_mean, b_eq[None])
+    q, _u = _solve_fd(m, band.w, band.spec, k_mean, c_mean, iv.drag[None])
     full = np.zeros((3, rec.n_f // 2 + 1), complex)
     full[:, band.index] = 1j * band.w[None, :] * q[0].T
     vel = np.fft.irfft(full, n=rec.n_f, axis=1)[:, : rec.n_steps] * (rec.n_f / rec.n)
@@ -224,13 +224,13 @@ def _simulate_one(m, case, names, options, cache):
     note = "stochastic, per case, at the time-weighted mean TMD setting"
     windowed = drag_window is not None and initial_state == "rest"
     if windowed and rec.n_steps * rec.dt > 1.5 * drag_window:
-        iv = _windowed_drag(m, rec, band, iv, b_eq, drag_window)
+        iv = _windowed_drag(m, rec, band, iv, drag_window)
         note = (
             f"stochastic, per {drag_window:g} s window (sigma_v of the response at the "
             "mean TMD setting in each window; one correction pass)"
         )
     sy = Systems(row_plan(m, names), rec.dt, cid, cache)
-    y = run_intervals(m, f, rec.n_steps, iv, sy, initial_state)
+    y = run_intervals(m, f, iv, sy, initial_state)
     k_t = np.repeat(iv.stiffness, iv.lengths, axis=0)
     c_t = np.repeat(iv.damping, iv.lengths, axis=0)
     eta_t = np.interp(rec.time, rec.t_e, rec.eta) if "Wave1Elev" in names else None

@@ -293,6 +293,11 @@ class Intervals:
     damping: np.ndarray
     drag: np.ndarray
 
+    @property
+    def n_steps(self):
+        """Output samples covered (the last interval ends the record)."""
+        return int(self.starts[-1] + self.lengths[-1])
+
 
 @dataclass
 class Systems:
@@ -329,14 +334,15 @@ def _prepare(m, iv, used, sy):
     return keys
 
 
-def run_intervals(m, f_full, n_steps, iv, sy, initial):
+def run_intervals(m, f_full, iv, sy, initial):
     """Row outputs (n_steps, n_rows) of the piecewise-constant system (exact FOH).
 
-    ``f_full`` are the hull forces on the output grid (at least ``n_steps`` samples;
+    ``f_full`` are the hull forces on the output grid (at least ``iv.n_steps`` samples;
     ``initial="periodic"`` takes them as one period and starts in the periodic state of
     the single interval). The systems not yet in ``sy`` are decomposed together.
     """
     dt = sy.dt
+    n_steps = iv.n_steps
     u = f_full[:n_steps]
     y = np.empty((n_steps, len(sy.rows)))
     keys = _prepare(m, iv, np.asarray(iv.lengths) > 0, sy)
