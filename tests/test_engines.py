@@ -10,6 +10,7 @@ from _surrogate_model import built_model
 
 from fowtwin.engines import CHANNELS, Case, constant_schedule, get_engine
 from fowtwin.engines import openfast as of
+from fowtwin.errors import EngineError
 
 MASS = 686000.0
 EXE = of.find_executable(None)
@@ -107,3 +108,27 @@ def test_surrogate_simplified_is_the_simplified_decks_dof_set():
         engine.simulate_constant(
             _case().elevation, [[K] * 3], [[C] * 3], dt=0.1, fidelity="coarse"
         )
+
+
+def test_openfast_settings_take_the_workflow_run_options(tmp_path):
+    """RUN_OPTIONS of workflow/rules/common.smk: engine.openfast minus retries, plus
+    work_dir, deck_dir, tmd_mass and stc_files, become one OpenFASTSettings."""
+    config = yaml.safe_load(
+        (Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text()
+    )
+    options = {k: v for k, v in config["engine"]["openfast"].items() if k != "retries"}
+    options.update(
+        work_dir=str(tmp_path),
+        deck_dir=config["engine"]["deck_dir"],
+        tmd_mass=config["tmd"]["mass"],
+        stc_files=config["tmd"]["stc_files"],
+    )
+    settings = of.OpenFASTSettings.from_config(**options)
+    assert settings.deck.tmd_mass == MASS and settings.work_dir == str(tmp_path)
+    assert settings.deck.dt_full == options["full"]["dt"]
+    assert settings.deck.dt_simplified == options["simplified"]["dt"]
+    assert settings.timeout_s == float(options["timeout_s"])
+    engine = get_engine("openfast", **options)
+    assert engine.settings == settings
+    with pytest.raises(EngineError, match="engine.openfast.full.*allowed: dt"):
+        of.OpenFASTSettings.from_config(**{**options, "full": {"step": 0.1}})

@@ -385,7 +385,8 @@ class SurrogateEngine:
     def simulate_constant(
         self, elevation, stiffness, damping, *, dt, fidelity, channels=None
     ):
-        """P constant K/C sets on one record, from rest (see :func:`simulate_constant`)."""
+        """P constant K/C sets on one record, from the engine's ``initial_state`` (see
+        :func:`simulate_constant`)."""
         return simulate_constant(
             elevation,
             stiffness,
@@ -395,4 +396,5 @@ class SurrogateEngine:
             fidelity=fidelity,
             second_order=self.options["second_order"],
             channels=channels,
+            initial_state=self.options["initial_state"],
         )
