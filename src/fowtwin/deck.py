@@ -6,6 +6,10 @@ Locating: :func:`base_deck_dir`, :func:`deck_file`, :func:`rosco_discon_library`
 hull TMD positions, :func:`read_stc_positions` (used by the model builder and the OpenFAST deck
 writer alike).
 
+The deck and ROSCO's controller library are found through the ``rosco`` distribution's
+metadata (its list of installed files), without importing rosco: importing its toolbox
+imports all of WISDEM, seconds per process. Look-ups are cached per process.
+
 References
 ----------
 .. [1] E. Gaertner et al., "Definition of the IEA 15-Megawatt Offshore Reference Wind
@@ -16,6 +20,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import importlib.metadata
 from pathlib import Path
 
@@ -42,7 +47,10 @@ ROSCO_DECK = "Examples/Test_Cases/IEA-15-240-RWT/IEA-15-240-RWT-UMaineSemi"
 DECK_ROOT = "IEA-15-240-RWT-UMaineSemi"
 
 
+@functools.cache
 def _rosco_file(relpath):
+    """A file of the installed ``rosco`` distribution, found through its metadata (rosco's
+    ``__init__`` is never run: importing rosco's toolbox would import WISDEM)."""
     try:
         dist = importlib.metadata.distribution("rosco")
     except importlib.metadata.PackageNotFoundError as err:
@@ -103,6 +111,7 @@ def deck_file(deck_dir=None):
     return next(folder.glob("*.fst"))
 
 
+@functools.cache
 def rosco_discon_library():
     """Path of ROSCO's controller library ``libdiscon.so`` shipped by the ``rosco`` package.
 
