@@ -3,7 +3,7 @@
 from fowtwin.io import read_dataset
 from fowtwin.logs import script_logger
 from fowtwin.plots import save_figure
-from fowtwin.plots_characterization import fig12_mooring_offset, fig13_free_decay
+from fowtwin.plots.characterization import fig12_mooring_offset, fig13_free_decay
 
 script_logger(snakemake.log[0])
 save_figure(

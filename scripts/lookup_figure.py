@@ -2,7 +2,8 @@
 
 from fowtwin.io import read_dataset
 from fowtwin.logs import script_logger
-from fowtwin.plots_postpro import fig08_wave_region, save_figure
+from fowtwin.plots import save_figure
+from fowtwin.plots.lookup import fig08_wave_region
 
 script_logger(snakemake.log[0])
 names = snakemake.params.sea_states

@@ -2,7 +2,8 @@
 
 from fowtwin.io import read_dataset
 from fowtwin.logs import script_logger
-from fowtwin.plots_postpro import fig09_kc_schedule, save_figure
+from fowtwin.plots import save_figure
+from fowtwin.plots.schedule import fig09_kc_schedule
 
 script_logger(snakemake.log[0])
 names = snakemake.params.controllers

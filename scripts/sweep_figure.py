@@ -3,7 +3,7 @@
 from fowtwin.io import read_dataset
 from fowtwin.logs import script_logger
 from fowtwin.plots import save_figure
-from fowtwin.plots_sweeps import sweep_summary
+from fowtwin.plots.sweeps import sweep_summary
 
 script_logger(snakemake.log[0])
 agg = snakemake.params.aggregate
