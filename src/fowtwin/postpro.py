@@ -11,9 +11,22 @@
   (fig. 17); :func:`energy_weighted_mean` weights bin ratios by E ∝ T⁴ (eqs 11-14, Table 7).
 
 Frequencies are in Hz throughout; periods are 1/f of bin centres.
+
+References
+----------
+.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
+   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
+   Advanced Structures and Composites Center, University of Maine): eqs 11-14, Table 7,
+   figs 14-18.
+.. [2] P. D. Welch, "The use of fast Fourier transform for the estimation of power
+   spectra: a method based on time averaging over short, modified periodograms", IEEE
+   Transactions on Audio and Electroacoustics 15(2), 70-73, 1967,
+   doi:10.1109/TAU.1967.1161901 (the PSDs of :func:`response_operator`).
 """
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 import xarray as xr
@@ -286,34 +299,24 @@ def response_dataset(
     Returns
     -------
     xarray.Dataset
-        ``rao`` (controller, dof, sea_state, frequency), ``wave_psd`` (sea_state, frequency),
-        ``bin_area`` (controller, dof, sea_state, bin), ``bin_ratio`` (comparison, dof,
-        sea_state, bin), coordinates ``bin`` (centre frequency [Hz]) and ``bin_period`` [s].
+        One RAO and one bin-area variable per DOF, since each DOF has its own units:
+        ``rao_{dof}`` (controller, sea_state, frequency) [dof units² m⁻²] and
+        ``bin_area_{dof}`` (controller, sea_state, bin) [dof units² m⁻² Hz]; and
+        ``wave_psd`` (sea_state, frequency), ``bin_ratio`` (comparison, dof, sea_state, bin);
+        coordinates ``controller``, ``dof``, ``sea_state``, ``frequency``, ``comparison``,
+        ``bin`` (centre frequency [Hz]) and ``bin_period`` [s]; attributes
+        ``bin_width_hz``, ``threshold`` and ``segment_s``.
     """
     controllers = list(runs)
     first = runs[controllers[0]]
-    dt = float(first["time"].values[1] - first["time"].values[0])
     weight = test["block_weight"].interp(time=first["time"].values, method="linear")
     weight = weight / weight.sum("sea_state")
-    spans = block_spans(weight)
-    t = first["time"].values
     names = [str(s) for s in weight["sea_state"].values]
-    rao, psd = {}, {}
-    freq = None
-    for ss in names:
-        lo, hi = spans[ss]
-        sel = (t >= max(lo, skip_s)) & (t <= hi)
-        w = weight.sel(sea_state=ss).values[sel]
-        eta = w * first["Wave1Elev"].values[sel]
-        for c in controllers:
-            for dof in dofs:
-                x = w * runs[c][dof].values[sel]
-                freq, rao[c, dof, ss], psd[ss] = response_operator(
-                    x, eta, dt, segment_s=segment_s, threshold=threshold
-                )
+    freq, r, psd = _block_raos(
+        runs, weight, dofs, segment_s=segment_s, threshold=threshold, skip_s=skip_s
+    )
     edges = np.arange(0.0, freq[-1] + bin_width, bin_width)
     centres = 0.5 * (edges[1:] + edges[:-1])
-    r = np.array([[[rao[c, d, s] for s in names] for d in dofs] for c in controllers])
     areas = bin_areas(freq, r, edges)
     present = [
         (n, a, b) for n, a, b in COMPARISONS if a in controllers and b in controllers
@@ -327,16 +330,8 @@ def response_dataset(
     with np.errstate(divide="ignore"):
         period = np.where(centres > 0, 1.0 / centres, np.inf)
     data = {
-        "wave_psd": (
-            ("sea_state", "frequency"),
-            np.array([psd[s] for s in names]),
-            {"units": "m2 s", "long_name": "PSD of the block's weighted elevation"},
-        ),
-        "bin_ratio": (
-            ("comparison", "dof", "sea_state", "bin"),
-            ratios,
-            {"units": "1", "long_name": "ratio of bin areas dA1/dA2"},
-        ),
+        "wave_psd": (("sea_state", "frequency"), psd),
+        "bin_ratio": (("comparison", "dof", "sea_state", "bin"), ratios),
     }
     for i, d in enumerate(dofs):
         u = _square(first[d].attrs.get("units", "1"))
@@ -364,16 +359,8 @@ def response_dataset(
             "dof": list(dofs),
             "sea_state": names,
             "frequency": freq,
-            "bin": (
-                "bin",
-                centres,
-                {"units": "Hz", "long_name": "frequency-bin centre"},
-            ),
-            "bin_period": (
-                "bin",
-                period,
-                {"units": "s", "long_name": "period of the bin centre"},
-            ),
+            "bin": ("bin", centres),
+            "bin_period": ("bin", period),
             "comparison": [n for n, _, _ in present],
         },
         attrs={
@@ -384,10 +371,53 @@ def response_dataset(
     )
 
 
+def _block_raos(runs, weight, dofs, *, segment_s, threshold, skip_s):
+    """RAOs of every (controller, DOF, block) and the wave PSD of every block.
+
+    Parameters
+    ----------
+    runs : Mapping
+        Controller name -> engine result dataset, all on the same ``time``.
+    weight : xarray.DataArray
+        Normalised block weights on (sea_state, time) at the runs' time steps.
+    dofs : sequence of str
+        Channels to analyse.
+    segment_s, threshold, skip_s : float
+        As for :func:`response_dataset`. [s], [-], [s]
+
+    Returns
+    -------
+    frequency : numpy.ndarray
+        Welch frequencies. [Hz]
+    rao : numpy.ndarray
+        Shape (controller, dof, sea_state, frequency).
+    wave_psd : numpy.ndarray
+        Shape (sea_state, frequency). [m2 s]
+    """
+    first = next(iter(runs.values()))
+    t = first["time"].values
+    dt = float(t[1] - t[0])
+    spans = block_spans(weight)
+    names = [str(s) for s in weight["sea_state"].values]
+    rao, psd = {}, {}
+    freq = None
+    for ss in names:
+        lo, hi = spans[ss]
+        sel = (t >= max(lo, skip_s)) & (t <= hi)
+        w = weight.sel(sea_state=ss).values[sel]
+        eta = w * first["Wave1Elev"].values[sel]
+        for c in runs:
+            for dof in dofs:
+                x = w * runs[c][dof].values[sel]
+                freq, rao[c, dof, ss], psd[ss] = response_operator(
+                    x, eta, dt, segment_s=segment_s, threshold=threshold
+                )
+    r = np.array([[[rao[c, d, s] for s in names] for d in dofs] for c in runs])
+    return freq, r, np.array([psd[s] for s in names])
+
+
 def _square(units):
     """CF unit string of the square of a quantity ('kN m' -> 'kN2 m2', '1' -> '1')."""
-    import re
-
     if units in ("1", ""):
         return "1"
     out = []
@@ -457,11 +487,7 @@ def steepness_dataset(test, *, window=50):
             "start": w["start"],
             "height": w["height"],
             "period": w["period"],
-            "steepness": (
-                "wave",
-                eps,
-                {"units": "1", "long_name": "deep-water wave steepness H/L"},
-            ),
+            "steepness": ("wave", eps),
             "steepness_mean": (
                 "wave",
                 moving_average(eps, window),
@@ -478,20 +504,7 @@ def steepness_dataset(test, *, window=50):
                     "long_name": f"{window}-wave moving average of height, waves ordered by period",
                 },
             ),
-            "height_fit": (
-                "power",
-                coef,
-                {
-                    "units": "1",
-                    "long_name": "coefficients of the 2nd-order fit H(T), highest power first (m s-k)",
-                },
-            ),
+            "height_fit": ("power", coef),
         },
-        coords={
-            "power": (
-                "power",
-                np.arange(coef.size)[::-1],
-                {"units": "1", "long_name": "power of T"},
-            )
-        },
+        coords={"power": ("power", np.arange(coef.size)[::-1])},
     )

@@ -140,3 +140,14 @@ wave: {units: "1", long_name: "index of a zero up-crossing wave"}
 comparison: {units: "1", long_name: "controller comparison dA1/dA2, e.g. fssc/cssc"}
 Te: {units: s, long_name: "wave period the TMDs are tuned to (zero up-crossing T1/3)"}
 zeta: {units: "1", long_name: "TMD damping ratio (eq. 9)"}
+
+# --- post-processing datasets (fowtwin.postpro; results/postpro/responses_*.nc, steepness_*.nc)
+# The per-DOF variables rao_{dof}/bin_area_{dof} and the window-dependent moving averages carry
+# their own attributes (their units or long names depend on the DOF or the window).
+wave_psd: {units: m2 s, long_name: "PSD of the block's weighted elevation"}
+bin_ratio: {units: "1", long_name: ratio of bin areas dA1/dA2}
+bin: {units: Hz, long_name: frequency-bin centre}
+bin_period: {units: s, long_name: period of the bin centre}
+steepness: {units: "1", long_name: deep-water wave steepness H/L}
+height_fit: {units: "1", long_name: "coefficients of the 2nd-order fit H(T), highest power first (m s-k)"}
+power: {units: "1", long_name: power of T}
