@@ -40,7 +40,9 @@ def main(argv=None):
         "files", nargs="+", help="YAML config files, e.g. config/config.yaml"
     )
     p.add_argument(
-        "--schema", default=None, help="JSON schema (default: config/schema.yaml)"
+        "--schema",
+        default=None,
+        help="JSON schema (default: the one shipped with fowtwin, config/schema.yaml)",
     )
     p.set_defaults(func=_check_config)
     p = sub.add_parser(

@@ -19,8 +19,8 @@ from fowtwin.errors import ConfigError
 
 __all__ = ["CHECKS", "load_config", "validate_config"]
 
-#: The schema shipped with the workflow (``config/schema.yaml`` at the repository root).
-DEFAULT_SCHEMA = Path(__file__).resolve().parents[2] / "config" / "schema.yaml"
+#: The schema, shipped as package data (``config/schema.yaml`` in the repository links to it).
+DEFAULT_SCHEMA = Path(__file__).resolve().parent / "schema.yaml"
 
 
 def _extend_with_default(validator_class):

@@ -25,6 +25,7 @@ import contextlib
 import copy
 import functools
 import hashlib
+import importlib.resources
 import io
 import json
 import logging
@@ -69,8 +70,8 @@ logger = logging.getLogger(__name__)
 #: sys.stdout, so concurrent deck writers (simulate_batch workers) take turns.
 _STDOUT_LOCK = threading.Lock()
 
-#: fowtwin's OpenFAST fragments (repository root ``openfast_templates/``).
-TEMPLATES_DIR = Path(__file__).resolve().parents[3] / "openfast_templates"
+#: fowtwin's OpenFAST fragments, package data (the repository's ``openfast_templates/`` links here).
+TEMPLATES_DIR = Path(str(importlib.resources.files("fowtwin") / "openfast_templates"))
 
 #: Root name of every generated case's files (``case.fst``, ``case.outb``, ...).
 DECK_ROOT = "case"
