@@ -11,13 +11,14 @@ import hashlib
 import os
 import signal
 import subprocess
-import sys
 import time
 
 import pytest
 import xarray as xr
 
-from .conftest import REPO, TINY, run_snakemake
+from fowtwin.workflow.run import snakemake_command
+
+from .conftest import TINY, run_snakemake
 
 pytestmark = pytest.mark.slow
 
@@ -53,18 +54,9 @@ def test_killed_chain_resumes_bit_identical(tmp_path):
     ]
 
     wd_b.mkdir()
-    cmd = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "-s",
-        str(REPO / "Snakefile"),
-        "-d",
-        str(wd_b),
-    ]
     env = {**os.environ, "PYTHONHASHSEED": "0"}
     proc = subprocess.Popen(
-        [*cmd, *_args(extra)],
+        snakemake_command(wd_b, *_args(extra)),
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
         env=env,
