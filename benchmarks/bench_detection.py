@@ -13,8 +13,6 @@ Usage: python benchmarks/bench_detection.py [--repeat 5] [--stage]
 import argparse
 import os
 import resource
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -25,6 +23,7 @@ from _timing import median_time
 from fowtwin import detection, ga
 from fowtwin.config import load_config
 from fowtwin.waves import test_train
+from fowtwin.workflow.run import run_snakemake
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -91,14 +90,10 @@ def main():
             )
     if args.stage:
         with tempfile.TemporaryDirectory(prefix="bench_detection_") as wd:
-            cmd = [
-                sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"),
-                "-d", wd, "--cores", "2", "--quiet", "all", "--", "detection",
-            ]  # fmt: skip
             load = os.getloadavg()[0]
             t0 = time.perf_counter()
             r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-            subprocess.run(cmd, check=True, capture_output=True)
+            run_snakemake(wd, "--cores", "2", "--quiet", "all", "--", "detection")
             r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
             cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
             print(

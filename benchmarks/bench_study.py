@@ -1,59 +1,213 @@
-"""Benchmark of the whole reproduction (all stages, surrogate engine, real config).
+"""Benchmark of the whole reproduction (all stages, surrogate engine, real config), and of
+the start-up cost of one job, for one or more source trees side by side.
 
-Runs `snakemake --cores 2` in a fresh work dir, reports wall time, CPU time of the jobs and
-the machine's load, then checks that a second run has nothing to do.
+Each ``--source DIR`` is a checkout (its ``Snakefile``, ``scripts/`` and ``src/``, which goes
+first on ``PYTHONPATH``), e.g. the tree before a refactor and the tree after it. For each
+source the benchmark reports, as medians over ``--repeat`` runs interleaved round by round
+(so machine noise hits the sources alike):
 
-Run: python benchmarks/bench_study.py [--configfile extra.yaml]   (not part of CI)
+* the whole study: ``snakemake --cores N`` in a fresh work dir, its wall time, the CPU time of
+  all its processes (user + system of the children), the number of jobs, and whether a second
+  run has nothing to do (first round only);
+* the start-up of one job: a fresh interpreter that imports what Snakemake's script preamble
+  imports (``snakemake.logging``, ``snakemake.iocontainers``, the unpickled job object's
+  classes) and then the top-level imports of one script, measured with
+  ``python -X importtime`` (sum of the top-level modules' cumulative import times, one
+  thread) and as wall and CPU time of the whole process; the preamble alone and the median
+  over the scripts are printed, and ``--per-script`` lists every script.
+
+Run:  python benchmarks/bench_study.py --source /path/to/before --source . [--repeat 3]
+      [--imports-only] [--configfile extra.yaml]      (not part of CI)
 """
 
 import argparse
+import ast
 import os
+import re
 import resource
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+from fowtwin.workflow.run import run_snakemake
+
 REPO = Path(__file__).resolve().parents[1]
+
+#: What Snakemake's Python-script preamble imports before the script's first line
+#: (snakemake/script/__init__.py, PythonScript.generate_preamble; pickle.loads of the job's
+#: ``Snakemake`` object imports snakemake.io for its Namedlist containers).
+PREAMBLE = (
+    "import pickle\n"
+    "import snakemake.io\n"
+    "from snakemake.logging import logger\n"
+    "from snakemake.iocontainers import Snakemake\n"
+)
+
+
+def _env(source):
+    return {**os.environ, "PYTHONPATH": str(source / "src"), "PYTHONHASHSEED": "0"}
+
+
+def _children_cpu():
+    ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return ru.ru_utime + ru.ru_stime
+
+
+def study_run(source, *, cores, extra, check_rerun):
+    """One whole-study run of ``source`` in a fresh work dir.
+
+    Returns
+    -------
+    dict
+        ``wall`` [s], ``cpu`` [s] (all child processes), ``jobs`` and, when asked,
+        ``nothing_to_do`` for a dry run right after.
+    """
+    with tempfile.TemporaryDirectory(prefix="bench_study_") as wd:
+        args = ["--cores", str(cores), "-q", "progress", *extra]
+        cpu0, t0 = _children_cpu(), time.perf_counter()
+        proc = run_snakemake(
+            wd, *args, snakefile=source / "Snakefile", env=_env(source), timeout=None
+        )
+        out = {"wall": time.perf_counter() - t0, "cpu": _children_cpu() - cpu0}
+        steps = re.findall(r"(\d+) of (\d+) steps", proc.stdout + proc.stderr)
+        out["jobs"] = int(steps[-1][1]) if steps else None
+        if check_rerun:
+            again = run_snakemake(
+                wd, *args, "-n", snakefile=source / "Snakefile", env=_env(source)
+            )
+            out["nothing_to_do"] = "Nothing to be done" in again.stdout + again.stderr
+    return out
+
+
+def script_imports(path):
+    """The top-level ``import``/``from ... import`` statements of a script, as source."""
+    tree = ast.parse(path.read_text())
+    nodes = [n for n in tree.body if isinstance(n, ast.Import | ast.ImportFrom)]
+    return "\n".join(ast.unparse(n) for n in nodes)
+
+
+def import_cost(source, code):
+    """Start-up cost of a fresh interpreter that runs ``code`` with ``source`` on the path.
+
+    Returns
+    -------
+    dict
+        ``importtime`` [s]: sum of the top-level modules' cumulative times reported by
+        ``-X importtime``; ``wall`` and ``cpu`` [s] of the whole process.
+    """
+    cpu0, t0 = _children_cpu(), time.perf_counter()
+    proc = subprocess.run(
+        [sys.executable, "-X", "importtime", "-c", code],
+        capture_output=True,
+        text=True,
+        env=_env(source),
+        cwd=tempfile.gettempdir(),
+        check=True,
+    )
+    wall, cpu = time.perf_counter() - t0, _children_cpu() - cpu0
+    total_us = 0
+    for line in proc.stderr.splitlines():
+        m = re.match(r"import time:\s+\d+ \|\s+(\d+) \| (\s*)(\S+)", line)
+        if m and not m.group(
+            2
+        ):  # a module imported directly by the code, not a nested one
+            total_us += int(m.group(1))
+    return {"importtime": total_us / 1e6, "wall": wall, "cpu": cpu}
+
+
+def _median(rows, key):
+    values = [r[key] for r in rows if r.get(key) is not None]
+    return statistics.median(values) if values else float("nan")
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--configfile", nargs="*", default=[], help="extra config files")
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument(
+        "--source",
+        action="append",
+        type=Path,
+        help="source tree to benchmark (repeatable; default: this checkout)",
+    )
+    ap.add_argument("--repeat", type=int, default=3, help="rounds (default 3)")
     ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--configfile", nargs="*", default=[], help="extra config files")
+    ap.add_argument(
+        "--imports-only", action="store_true", help="skip the whole-study runs"
+    )
+    ap.add_argument(
+        "--per-script", action="store_true", help="print every script's import cost"
+    )
     args = ap.parse_args()
+    sources = [s.resolve() for s in (args.source or [REPO])]
     extra = ["--configfile", *args.configfile] if args.configfile else []
-    with tempfile.TemporaryDirectory() as wd:
-        cmd = [
-            sys.executable,
-            "-m",
-            "snakemake",
-            "-s",
-            str(REPO / "Snakefile"),
-            "-d",
-            wd,
-            "--cores",
-            str(args.cores),
-            "-q",
-            "progress",
-            *extra,
-        ]
-        load0 = os.getloadavg()[0]
-        t0 = time.perf_counter()
-        subprocess.run(cmd, check=True)
-        wall = time.perf_counter() - t0
-        ru = resource.getrusage(resource.RUSAGE_CHILDREN)
+    scripts = {s: sorted((s / "scripts").glob("*.py")) for s in sources}
+
+    print(f"load average at the start: {os.getloadavg()[0]:.2f}")
+    preamble = {s: [] for s in sources}
+    per_script = {s: {p.name: [] for p in scripts[s]} for s in sources}
+    runs = {s: [] for s in sources}
+    for rnd in range(args.repeat):
+        for s in sources:
+            preamble[s].append(import_cost(s, PREAMBLE))
+            for p in scripts[s]:
+                cost = import_cost(s, PREAMBLE + script_imports(p))
+                per_script[s][p.name].append(cost)
+        if args.imports_only:
+            continue
+        for s in sources:
+            runs[s].append(
+                study_run(s, cores=args.cores, extra=extra, check_rerun=rnd == 0)
+            )
+            r = runs[s][-1]
+            print(
+                f"  round {rnd + 1}, {s}: {r['wall']:.1f} s wall, {r['cpu']:.1f} s CPU, "
+                f"{r['jobs']} jobs",
+                flush=True,
+            )
+
+    print(
+        f"\nmedians over {args.repeat} round(s); load average now "
+        f"{os.getloadavg()[0]:.2f}"
+    )
+    for s in sources:
+        pre = {k: _median(preamble[s], k) for k in ("importtime", "wall", "cpu")}
+        med = {
+            name: {k: _median(rows, k) for k in ("importtime", "wall", "cpu")}
+            for name, rows in per_script[s].items()
+        }
+        print(f"\n{s}")
         print(
-            f"whole study, --cores {args.cores}: {wall:.1f} s wall, "
-            f"{ru.ru_utime + ru.ru_stime:.1f} s CPU of the jobs; "
-            f"load average before {load0:.2f}, after {os.getloadavg()[0]:.2f}"
+            f"  one job's start-up, Snakemake preamble only: {pre['importtime']:.2f} s "
+            f"importtime, {pre['wall']:.2f} s wall, {pre['cpu']:.2f} s CPU"
         )
-        n_files = sum(1 for _ in (Path(wd) / "results").rglob("*") if _.is_file())
-        print(f"results files: {n_files}")
-        again = subprocess.run([*cmd, "-n"], capture_output=True, text=True)
-        nothing = "Nothing to be done" in again.stdout + again.stderr
-        print(f"second run: {'nothing to be done' if nothing else 'WOULD RERUN JOBS'}")
+        for key in ("importtime", "wall", "cpu"):
+            values = [m[key] for m in med.values()]
+            print(
+                f"  one job's start-up, preamble + script imports, {key}: median "
+                f"{statistics.median(values):.2f} s, max {max(values):.2f} s "
+                f"over {len(values)} scripts"
+            )
+        if args.per_script:
+            for name, m in sorted(med.items(), key=lambda kv: -kv[1]["cpu"]):
+                print(
+                    f"    {name:32s} {m['importtime']:.2f} s importtime, "
+                    f"{m['wall']:.2f} s wall, {m['cpu']:.2f} s CPU"
+                )
+        if runs[s]:
+            first = runs[s][0]
+            print(
+                f"  whole study, --cores {args.cores}: {_median(runs[s], 'wall'):.1f} s "
+                f"wall, {_median(runs[s], 'cpu'):.1f} s CPU of the jobs, "
+                f"{first['jobs']} jobs; second run: "
+                + (
+                    "nothing to be done"
+                    if first["nothing_to_do"]
+                    else "WOULD RERUN JOBS"
+                )
+            )
 
 
 if __name__ == "__main__":

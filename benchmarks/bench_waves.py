@@ -4,18 +4,15 @@ Run: python benchmarks/bench_waves.py [--stage]   (prints medians; not part of C
 """
 
 import argparse
-import subprocess
-import sys
 import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 from _timing import median_time
 
 from fowtwin import waves
+from fowtwin.workflow.run import run_snakemake
 
-REPO = Path(__file__).resolve().parents[1]
 SS2 = {"Hs": 6.3, "Tp": 11.46, "gamma": 2.75, "f_low": 0.0514, "f_high": 0.2752}
 
 
@@ -44,23 +41,7 @@ def kernels():
 def stage():
     with tempfile.TemporaryDirectory() as wd:
         t0 = time.perf_counter()
-        subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "snakemake",
-                "-s",
-                str(REPO / "Snakefile"),
-                "-d",
-                wd,
-                "--cores",
-                "2",
-                "-q",
-                "progress",
-                "waves",
-            ],
-            check=True,
-        )
+        run_snakemake(wd, "--cores", "2", "-q", "progress", "waves", timeout=None)
         print(
             f"wave stage of the real config, --cores 2: {time.perf_counter() - t0:.1f} s wall"
         )
