@@ -6,6 +6,8 @@ import io
 import subprocess
 import sys
 import tarfile
+from importlib.metadata import version
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +15,7 @@ import xarray as xr
 import yaml
 
 from fowtwin.archive import (
+    LOCK_FILE,
     MANIFEST,
     ArchiveError,
     archive_name,
@@ -117,6 +120,36 @@ def test_git_commit_recorded(tmp_path, outputs):
         "commit": None,
         "dirty": None,
     }
+
+
+def test_lock_file_recorded_with_installed_differences(tmp_path):
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    numpy_v = version("numpy")
+    text = (
+        "# generated\n"
+        f"numpy=={numpy_v} \\\n    --hash=sha256:{'0' * 64}\n"
+        "pyyaml==0.0.1 \\\n    --hash=sha256:" + "1" * 64 + "\n"
+        "not-a-package-fowtwin==1.0\n"
+    )
+    (repo / LOCK_FILE).write_text(text)
+    lock = collect_provenance([], config=CONFIG, repo=repo)["lock"]
+    assert lock["file"] == LOCK_FILE
+    assert lock["sha256"] == hashlib.sha256(text.encode()).hexdigest()
+    assert lock["packages"] == 3
+    assert lock["differs"] == {
+        "not-a-package-fowtwin": {"locked": "1.0", "installed": None},
+        "pyyaml": {"locked": "0.0.1", "installed": version("pyyaml")},
+    }
+    assert collect_provenance([], config=CONFIG, repo=tmp_path / "none")["lock"] is None
+
+
+def test_repository_lock_pins_the_dependencies():
+    """The committed lock pins every runtime dependency of pyproject.toml."""
+    repo = Path(__file__).resolve().parents[1]
+    lock = (repo / LOCK_FILE).read_text()
+    for name in ("snakemake", "numpy", "scipy", "xarray", "netcdf4", "pytest", "deap"):
+        assert f"\n{name}==" in lock.lower(), name
 
 
 def test_deterministic_with_source_date_epoch(tmp_path, outputs, monkeypatch):

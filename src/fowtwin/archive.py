@@ -50,8 +50,10 @@ __all__ = [
     "ARCHIVED_SUFFIXES",
     "MANIFEST",
     "PACKAGES",
+    "LOCK_FILE",
     "ArchiveError",
     "archive_name",
+    "lock_record",
     "collect_provenance",
     "verify_archive",
     "write_archive",
@@ -81,6 +83,10 @@ PACKAGES = (
 )
 
 _CHUNK = 1 << 20
+
+#: The lock file of the exact package versions, at the workflow checkout's root (README,
+#: "Pinned environment").
+LOCK_FILE = "requirements.lock"
 
 #: Upstream files (recorded job inputs) that go into the archive besides the targets.
 ARCHIVED_SUFFIXES = (".nc", ".csv", ".md", ".png")
@@ -262,6 +268,46 @@ def recorded_upstream(targets, *, workdir="."):
     return targets + sorted(set(found) - set(targets)), jobs
 
 
+def lock_record(lock_path):
+    """SHA-256 of a lock file and every locked package installed at another version.
+
+    Parameters
+    ----------
+    lock_path : str or path-like
+        A pip requirements file with ``name==version`` pins (:data:`LOCK_FILE`).
+
+    Returns
+    -------
+    dict or None
+        ``file`` (the name), ``sha256``, ``packages`` (number of pins) and ``differs``:
+        name -> ``{"locked": ..., "installed": ...}`` (``installed`` None = missing); None
+        if there is no such file.
+    """
+    path = Path(lock_path)
+    if not path.is_file():
+        return None
+    pins = {}
+    for line in path.read_text(encoding="utf-8").splitlines():
+        head = line.split("#", 1)[0].strip().rstrip("\\").strip()
+        if "==" in head and not head.startswith("-"):
+            name, _, pinned = head.partition("==")
+            pins[name.split("[", 1)[0].strip()] = pinned.split(";", 1)[0].strip()
+    differs = {}
+    for name, pinned in sorted(pins.items()):
+        try:
+            installed = version(name)
+        except PackageNotFoundError:
+            installed = None
+        if installed != pinned:
+            differs[name] = {"locked": pinned, "installed": installed}
+    return {
+        "file": path.name,
+        "sha256": _sha256_file(path),
+        "packages": len(pins),
+        "differs": differs,
+    }
+
+
 def collect_provenance(paths, *, config, repo=None, jobs=None):
     """Provenance record of an archive.
 
@@ -273,7 +319,8 @@ def collect_provenance(paths, *, config, repo=None, jobs=None):
     config : Mapping
         The resolved config (its ``engine.name`` is the configured engine).
     repo : str or path-like, optional
-        The workflow's git checkout (for the commit and whether it had local changes).
+        The workflow's git checkout (for the commit and whether it had local changes, and
+        its lock file :data:`LOCK_FILE`, see :func:`lock_record`).
     jobs : Mapping, optional
         Job timing from :func:`recorded_upstream`, stored under ``run_time.jobs``.
 
@@ -282,7 +329,8 @@ def collect_provenance(paths, *, config, repo=None, jobs=None):
     dict
         ``fowtwin_version``, ``config_sha256``, ``engine`` (configured name, the engine
         it resolves to on this machine and its version, and the engines/versions recorded
-        in the archived datasets), ``packages``, ``python``, ``platform``,
+        in the archived datasets), ``packages``, ``lock`` (:func:`lock_record` of the
+        checkout's lock file, None without one), ``python``, ``platform``,
         ``git`` (commit, dirty) and ``run_time`` (UTC times as ISO 8601: first and last
         output written, archive created, and the recorded jobs' span and total time). With
         ``SOURCE_DATE_EPOCH`` set, every time is that value and job times are left out.
@@ -313,6 +361,7 @@ def collect_provenance(paths, *, config, repo=None, jobs=None):
         "config_sha256": config_sha256(config),
         "engine": {**_configured_engine(config), "used": _engines(paths)},
         "packages": packages,
+        "lock": lock_record(Path(repo) / LOCK_FILE) if repo is not None else None,
         "python": sys.version.split()[0],
         "platform": {
             "system": platform.platform(),
