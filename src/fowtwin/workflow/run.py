@@ -17,11 +17,15 @@ from pathlib import Path
 from fowtwin.errors import FowtwinError
 
 __all__ = [
+    "REPO",
     "SnakemakeError",
     "repository_snakefile",
     "run_snakemake",
     "snakemake_command",
 ]
+
+#: Repository root (the folder of the Snakefile) when fowtwin is imported from a checkout.
+REPO = Path(__file__).resolve().parents[3]
 
 #: Seconds between the SIGTERM of ``timeout`` and its SIGKILL (a hung Snakemake ignores TERM).
 KILL_AFTER_S = 20
@@ -43,7 +47,7 @@ def repository_snakefile():
     FileNotFoundError
         If fowtwin runs from an installed copy, which has no Snakefile beside it.
     """
-    path = Path(__file__).resolve().parents[3] / "Snakefile"
+    path = REPO / "Snakefile"
     if not path.is_file():
         raise FileNotFoundError(
             f"no Snakefile at {path}: fowtwin is not imported from a checkout; "
@@ -101,7 +105,7 @@ def run_snakemake(
     check : bool, optional
         Raise :class:`SnakemakeError` on a non-zero exit status.
     env : Mapping, optional
-        Environment of the run (default: this process's); ``PYTHONHASHSEED=0`` is added.
+        Variables set over this process's environment (``PYTHONHASHSEED=0`` is always set).
 
     Returns
     -------
@@ -121,7 +125,7 @@ def run_snakemake(
         limit = timeout + KILL_AFTER_S + 30
         if shutil.which("timeout"):
             cmd = ["timeout", "-k", str(KILL_AFTER_S), str(timeout), *cmd]
-    env = {**(os.environ if env is None else env), "PYTHONHASHSEED": "0"}
+    env = {**os.environ, **dict(env or {}), "PYTHONHASHSEED": "0"}
     proc = subprocess.run(
         cmd,
         cwd=workdir,
