@@ -18,6 +18,13 @@ and the same outputs and config then give byte-identical archives.
 
 :func:`verify_archive` checks an archive (or its extracted folder) against its manifest and
 names every missing, extra, damaged or altered file.
+
+References
+----------
+.. [1] Reproducible Builds, "SOURCE_DATE_EPOCH" specification, version 1.1, 2017,
+   https://reproducible-builds.org/specs/source-date-epoch/.
+.. [2] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
+   Motions Due to Wave Actions", the reference study whose outputs the archive holds.
 """
 
 from __future__ import annotations

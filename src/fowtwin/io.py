@@ -13,6 +13,13 @@ Every dataset fowtwin writes goes through :func:`write_dataset`, which
 
 :func:`read_dataset` loads a file fully into memory and checks the variables a caller needs,
 turning library errors into a :class:`~fowtwin.errors.DatasetError` that names the file.
+
+References
+----------
+.. [1] B. Eaton et al., "NetCDF Climate and Forecast (CF) Metadata Conventions", version
+   1.10, 2022, https://cfconventions.org (``units``, ``long_name``, ``standard_name``).
+.. [2] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
+   Motions Due to Wave Actions", the reference study whose results these files hold.
 """
 
 from __future__ import annotations
