@@ -1,7 +1,7 @@
 """Figures of the reproduction, one module per stage.
 
 Each ``fig*`` function takes datasets and returns a matplotlib Figure;
-:func:`fowtwin.plots._common.save_figure` writes it atomically as a PNG without timestamps.
+:func:`save_figure` writes it atomically as a PNG without timestamps.
 Importing this package selects matplotlib's non-interactive ``Agg`` backend before any module
 imports ``pyplot``, so the figures render the same on a desktop, in CI and on a cluster.
 

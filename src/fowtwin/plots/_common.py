@@ -1,11 +1,4 @@
-"""Shared pieces of the figure modules: atomic PNG output and the DOF axis labels.
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
-"""
+"""Shared pieces of the figure modules: atomic PNG output and the DOF axis labels."""
 
 from __future__ import annotations
 

@@ -1,11 +1,5 @@
 """Figures of the characterization stage: figs 12 (mooring offset test) and 13 (free decays)
-of the reference study [1]_.
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+of the reference study (see :mod:`fowtwin.plots`).
 """
 
 from __future__ import annotations

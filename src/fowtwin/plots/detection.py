@@ -1,14 +1,8 @@
-"""Figure of the detection stage: fig 6 of the reference study [1]_ (designed Tp against the
-estimated Te of each detector).
+"""Figure of the detection stage: fig 6 of the reference study (see :mod:`fowtwin.plots`),
+designed Tp against the estimated Te of each detector.
 
 :func:`fig06_estimated_period` takes datasets and returns a Figure; :func:`plot_estimated_period`
 is the workflow entry that reads the files and saves the PNG.
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
 """
 
 from __future__ import annotations

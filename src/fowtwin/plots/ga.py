@@ -1,11 +1,6 @@
 """Figure of the GA stage: convergence of one problem (objective per generation and the best
-genes), used for the detection GAs and the lookup GAs of the reference study [1]_.
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+genes), used for the detection and lookup GAs of the reference study (see
+:mod:`fowtwin.plots`).
 """
 
 from __future__ import annotations

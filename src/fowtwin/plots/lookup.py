@@ -1,11 +1,5 @@
-"""Figure of the lookup stage: fig 8 of the reference study [1]_ (the region of x_w waves
-around H_max, and its ramp-in, in each block train).
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+"""Figure of the lookup stage: fig 8 of the reference study (see :mod:`fowtwin.plots`), the
+region of x_w waves around H_max, and its ramp-in, in each block train.
 """
 
 from __future__ import annotations

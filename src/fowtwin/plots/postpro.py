@@ -1,12 +1,6 @@
-"""Figures of the post-processing stage: figs 14-18 of the reference study [1]_ (a response
-split by sea-state block, RAOs, bin-area ratios against the fixed TMDs, wave steepness,
-FSSC against CSSC).
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+"""Figures of the post-processing stage: figs 14-18 of the reference study (see
+:mod:`fowtwin.plots`): a response split by sea-state block, RAOs, bin-area ratios against
+the fixed TMDs, wave steepness, FSSC against CSSC.
 """
 
 from __future__ import annotations

@@ -1,11 +1,5 @@
-"""Figure of the schedule stage: fig 9 of the reference study [1]_ (K and C of TMD 1 over time
-for each controller).
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+"""Figure of the schedule stage: fig 9 of the reference study (see :mod:`fowtwin.plots`), K
+and C of TMD 1 over time for each controller.
 """
 
 from __future__ import annotations

@@ -1,11 +1,5 @@
 """Summary figure of a parameter sweep (``results/figures/sweep_{name}.png``); sweeps are not
-part of the reference study [1]_.
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+part of the reference study.
 """
 
 from __future__ import annotations

@@ -1,11 +1,6 @@
-"""Figures of the wave stage: figs 1-4 of the reference study [1]_ (duration error of eq. 2,
-Hs and Tp of short records against Table 1, the designed sea-state-varying tests).
-
-References
-----------
-.. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
-   Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine).
+"""Figures of the wave stage: figs 1-4 of the reference study (see :mod:`fowtwin.plots`):
+duration error of eq. 2, Hs and Tp of short records against Table 1, the designed
+sea-state-varying tests.
 """
 
 from __future__ import annotations
