@@ -1,8 +1,8 @@
 """Figure of the detection stage: fig 6 of the reference study (see :mod:`fowtwin.plots`),
 designed Tp against the estimated Te of each detector.
 
-:func:`fig06_estimated_period` takes datasets and returns a Figure; :func:`plot_estimated_period`
-is the workflow entry that reads the files and saves the PNG.
+:func:`fig06_estimated_period` takes datasets and returns a Figure;
+:func:`plot_estimated_period` is the workflow entry that reads the files and saves the PNG.
 """
 
 from __future__ import annotations

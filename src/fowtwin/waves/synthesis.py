@@ -5,7 +5,8 @@ References
 ----------
 .. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
    Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine): Table 1, wave synthesis of the basin calibration.
+   Advanced Structures and Composites Center, University of Maine): Table 1, wave
+   synthesis of the basin calibration.
 .. [2] K. Hasselmann et al., "Measurements of wind-wave growth and swell decay during the
    Joint North Sea Wave Project (JONSWAP)", Ergänzungsheft zur Deutschen Hydrographischen
    Zeitschrift, Reihe A, no. 12, 1973.

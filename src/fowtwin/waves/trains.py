@@ -5,7 +5,8 @@ References
 ----------
 .. [1] "Digital Twin Model Development for Mitigating Floating Offshore Wind Turbine
    Motions Due to Wave Actions", the reference study (model tests in the W2 basin of the
-   Advanced Structures and Composites Center, University of Maine): "SS-Varying Test Description", fig. 4.
+   Advanced Structures and Composites Center, University of Maine): "SS-Varying Test
+   Description", fig. 4.
 """
 
 from __future__ import annotations
