@@ -7,9 +7,12 @@
 # slurmctld and slurmd in the background (their PIDs in $STATE/pids), waits until the node is
 # idle and a `sbatch --wait` job ran. Stop it with `bash .ci/slurm_down.sh`.
 # Exit status 0 = Slurm is up; otherwise the reason is printed and the Slurm test will skip.
-# (A private SLURM_CONF does not work: the executor plugin deletes every SLURM_* variable
-# inside a job, so `srun` there reads the default path.) Facts and traps: docs/architecture.md
-# ("CI") and the project's Slurm notes.
+# Traps this set-up avoids: a private SLURM_CONF does not work (the executor plugin deletes
+# every SLURM_* variable inside a job, so `srun` there reads the default path); without an
+# accounting database `sacct` never answers, so the test runs the plugin with
+# `--slurm-status-command squeue`, which needs MinJobAge >= 3 x its init seconds; RealMemory
+# must be set (the default of 1 MB rejects any --mem); the host is not called localhost, so
+# slurmd starts with `-N localhost`. Slurm 22.05 (Debian 12) as root, no systemd, no cgroups.
 set -euo pipefail
 
 STATE=${FOWTWIN_SLURM_STATE:-/tmp/fowtwin-slurm}
