@@ -4,7 +4,6 @@ import gzip
 import hashlib
 import io
 import subprocess
-import sys
 import tarfile
 from importlib.metadata import version
 from pathlib import Path
@@ -26,6 +25,7 @@ from fowtwin.archive import (
 )
 from fowtwin.cli import main
 from fowtwin.io import write_dataset
+from fowtwin.workflow.run import run_snakemake
 
 CONFIG = {"study": "demo", "engine": {"name": "surrogate"}, "waves": {"dt": 0.5}}
 
@@ -271,11 +271,8 @@ def test_recorded_upstream_follows_snakemake_job_records(tmp_path):
     )
     (tmp_path / "results").mkdir()
     (tmp_path / "results" / "stale.nc").write_text("from an earlier config")
-    subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "1", "results/c.png"],
-        cwd=tmp_path,
-        check=True,
-        capture_output=True,
+    run_snakemake(
+        tmp_path, "--cores", "1", "results/c.png", snakefile=tmp_path / "Snakefile"
     )
     files, jobs = recorded_upstream(["results/c.png"], workdir=tmp_path)
     deep = (
