@@ -72,8 +72,9 @@ def study_run(source, *, cores, extra, check_rerun):
             wd, *args, snakefile=source / "Snakefile", env=_env(source), timeout=None
         )
         out = {"wall": time.perf_counter() - t0, "cpu": _children_cpu() - cpu0}
-        steps = re.findall(r"(\d+) of (\d+) steps", proc.stdout + proc.stderr)
-        out["jobs"] = int(steps[-1][1]) if steps else None
+        # one "rule NAME:" / "localrule NAME:" / "checkpoint NAME:" header per started job
+        started = r"^(?:local)?(?:rule|checkpoint) \S+:$"
+        out["jobs"] = len(re.findall(started, proc.stdout + proc.stderr, re.M))
         if check_rerun:
             again = run_snakemake(
                 wd, *args, "-n", snakefile=source / "Snakefile", env=_env(source)
