@@ -4,8 +4,9 @@ import gzip
 import hashlib
 import io
 import subprocess
-import sys
 import tarfile
+from importlib.metadata import version
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +14,7 @@ import xarray as xr
 import yaml
 
 from fowtwin.archive import (
+    LOCK_FILE,
     MANIFEST,
     ArchiveError,
     archive_name,
@@ -23,6 +25,7 @@ from fowtwin.archive import (
 )
 from fowtwin.cli import main
 from fowtwin.io import write_dataset
+from fowtwin.workflow.run import run_snakemake
 
 CONFIG = {"study": "demo", "engine": {"name": "surrogate"}, "waves": {"dt": 0.5}}
 
@@ -117,6 +120,36 @@ def test_git_commit_recorded(tmp_path, outputs):
         "commit": None,
         "dirty": None,
     }
+
+
+def test_lock_file_recorded_with_installed_differences(tmp_path):
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    numpy_v = version("numpy")
+    text = (
+        "# generated\n"
+        f"numpy=={numpy_v} \\\n    --hash=sha256:{'0' * 64}\n"
+        "pyyaml==0.0.1 \\\n    --hash=sha256:" + "1" * 64 + "\n"
+        "not-a-package-fowtwin==1.0\n"
+    )
+    (repo / LOCK_FILE).write_text(text)
+    lock = collect_provenance([], config=CONFIG, repo=repo)["lock"]
+    assert lock["file"] == LOCK_FILE
+    assert lock["sha256"] == hashlib.sha256(text.encode()).hexdigest()
+    assert lock["packages"] == 3
+    assert lock["differs"] == {
+        "not-a-package-fowtwin": {"locked": "1.0", "installed": None},
+        "pyyaml": {"locked": "0.0.1", "installed": version("pyyaml")},
+    }
+    assert collect_provenance([], config=CONFIG, repo=tmp_path / "none")["lock"] is None
+
+
+def test_repository_lock_pins_the_dependencies():
+    """The committed lock pins every runtime dependency of pyproject.toml."""
+    repo = Path(__file__).resolve().parents[1]
+    lock = (repo / LOCK_FILE).read_text()
+    for name in ("snakemake", "numpy", "scipy", "xarray", "netcdf4", "pytest", "deap"):
+        assert f"\n{name}==" in lock.lower(), name
 
 
 def test_deterministic_with_source_date_epoch(tmp_path, outputs, monkeypatch):
@@ -238,11 +271,8 @@ def test_recorded_upstream_follows_snakemake_job_records(tmp_path):
     )
     (tmp_path / "results").mkdir()
     (tmp_path / "results" / "stale.nc").write_text("from an earlier config")
-    subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "1", "results/c.png"],
-        cwd=tmp_path,
-        check=True,
-        capture_output=True,
+    run_snakemake(
+        tmp_path, "--cores", "1", "results/c.png", snakefile=tmp_path / "Snakefile"
     )
     files, jobs = recorded_upstream(["results/c.png"], workdir=tmp_path)
     deep = (

@@ -226,3 +226,14 @@ part_z_hub: {units: m, long_name: z of the hub CM}
 part_mass_blades: {units: kg, long_name: mass of the blades}
 part_x_blades: {units: m, long_name: x of the blades CM}
 part_z_blades: {units: m, long_name: z of the blades CM}
+
+# --- post-processing datasets (fowtwin.postpro; results/postpro/responses_*.nc, steepness_*.nc)
+# The per-DOF variables rao_{dof}/bin_area_{dof} and the window-dependent moving averages carry
+# their own attributes (their units or long names depend on the DOF or the window).
+wave_psd: {units: m2 s, long_name: "PSD of the block's weighted elevation"}
+bin_ratio: {units: "1", long_name: ratio of bin areas dA1/dA2}
+bin: {units: Hz, long_name: frequency-bin centre}
+bin_period: {units: s, long_name: period of the bin centre}
+steepness: {units: "1", long_name: deep-water wave steepness H/L}
+height_fit: {units: "1", long_name: "coefficients of the 2nd-order fit H(T), highest power first (m s-k)"}
+power: {units: "1", long_name: power of T}

@@ -29,6 +29,7 @@ from __future__ import annotations
 import copy
 import functools
 import hashlib
+import importlib.resources
 import json
 import logging
 import math
@@ -64,8 +65,8 @@ __all__ = [
 
 logger = logging.getLogger(__name__)
 
-#: fowtwin's OpenFAST fragments (repository root ``openfast_templates/``).
-TEMPLATES_DIR = Path(__file__).resolve().parents[3] / "openfast_templates"
+#: fowtwin's OpenFAST fragments, package data (the repository's ``openfast_templates/`` links here).
+TEMPLATES_DIR = Path(str(importlib.resources.files("fowtwin") / "openfast_templates"))
 
 #: Root name of every generated case's files (``case.fst``, ``case.outb``, ...).
 DECK_ROOT = "case"

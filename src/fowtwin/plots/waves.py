@@ -1,33 +1,19 @@
-"""Figures of the wave stage (figs 1-4 of the reference study). Each function takes datasets
-and returns a matplotlib Figure; :func:`save_figure` writes it atomically as PNG."""
+"""Figures of the wave stage: figs 1-4 of the reference study (see :mod:`fowtwin.plots`):
+duration error of eq. 2, Hs and Tp of short records against Table 1, the designed
+sea-state-varying tests.
+"""
 
 from __future__ import annotations
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from fowtwin.io import atomic_path  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
 __all__ = [
     "fig01_duration_error",
     "fig02_hs_short_reference",
     "fig03_tp_short_reference",
     "fig04_test_design",
-    "save_figure",
 ]
-
-
-def save_figure(fig, path, *, dpi=120):
-    """Save a figure as PNG via a temporary file and close it.
-
-    The PNG carries no creation time, so reruns give identical bytes.
-    """
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, format="png", dpi=dpi, metadata={"Software": None})
-    plt.close(fig)
 
 
 def fig01_duration_error(conv):

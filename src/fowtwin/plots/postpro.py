@@ -1,102 +1,23 @@
-"""Figures of the lookup, schedule and post-processing stages (figs 8-9, 14-18)."""
+"""Figures of the post-processing stage: figs 14-18 of the reference study (see
+:mod:`fowtwin.plots`): a response split by sea-state block, RAOs, bin-area ratios against
+the fixed TMDs, wave steepness, FSSC against CSSC.
+"""
 
 from __future__ import annotations
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from fowtwin.lookup import select_wave_region  # noqa: E402
-from fowtwin.plots import save_figure  # noqa: E402
-from fowtwin.postpro import split_by_block  # noqa: E402
+from fowtwin.plots._common import dof_label
+from fowtwin.postpro import split_by_block
 
 __all__ = [
-    "fig08_wave_region",
-    "fig09_kc_schedule",
-    "save_figure",
     "fig14_split_response",
     "fig15_rao",
     "fig16_ratio_vs_fixed",
     "fig17_steepness",
     "fig18_fssc_vs_cssc",
 ]
-
-_LABELS = {
-    "PtfmHeave": ("Heave", "m"),
-    "PtfmPitch": ("Pitch", "degree"),
-    "TwrBsMyt": ("TwrBsMyt", "kN m"),
-    "PtfmSurge": ("Surge", "m"),
-}
-
-
-def _label(dof):
-    name, unit = _LABELS.get(dof, (dof, ""))
-    return name, unit
-
-
-def fig08_wave_region(trains, *, n_waves, ramp_s):
-    """Fig. 8: the region of x_w waves around H_max (and its ramp-in) in each block train."""
-    fig, axes = plt.subplots(
-        len(trains), 1, figsize=(9, 2.2 * len(trains)), squeeze=False
-    )
-    for ax, (name, ds) in zip(axes[:, 0], trains.items(), strict=True):
-        t, eta = ds["time"].values, ds["Wave1Elev"].values
-        reg = select_wave_region(eta, t, n_waves=n_waves, ramp_s=ramp_s)
-        ax.plot(t / 60, eta, color="0.6", lw=0.4)
-        ax.axvspan(
-            reg["start"] / 60,
-            reg["analysis_start"] / 60,
-            color="C1",
-            alpha=0.25,
-            label=f"ramp-in T_ramp = {ramp_s:g} s",
-        )
-        ax.axvspan(
-            reg["analysis_start"] / 60,
-            reg["end"] / 60,
-            color="C0",
-            alpha=0.25,
-            label=f"x_w = {n_waves} waves",
-        )
-        ax.axvline(
-            reg["hmax_time"] / 60,
-            color="C3",
-            lw=1,
-            label=f"H_max = {reg['hmax']:.1f} m",
-        )
-        ax.set_ylabel(f"{name}\nelevation [m]")
-        ax.legend(fontsize=7, loc="upper right")
-    axes[-1, 0].set_xlabel("time [min]")
-    fig.tight_layout()
-    return fig
-
-
-def fig09_kc_schedule(schedules, test=None):
-    """Fig. 9: K and C of TMD 1 over time for each controller of one test.
-
-    Parameters
-    ----------
-    schedules : dict
-        Controller -> schedule dataset (``stiffness``, ``damping`` on (time, tmd)).
-    test : xarray.Dataset, optional
-        The test train, to draw the time axis to its end.
-    """
-    fig, (a, b) = plt.subplots(2, 1, figsize=(9, 5), sharex=True)
-    t_end = float(test["time"].values[-1]) if test is not None else None
-    for name, s in schedules.items():
-        t = s["time"].values
-        tt = np.append(t, t_end if t_end is not None else t[-1])
-        k = s["stiffness"].sel(tmd=1).values
-        c = s["damping"].sel(tmd=1).values
-        a.step(tt / 3600, np.append(k, k[-1]) / 1e3, where="post", label=name)
-        b.step(tt / 3600, np.append(c, c[-1]) / 1e3, where="post", label=name)
-    a.set_ylabel("K of TMD 1 [kN/m]")
-    b.set_ylabel("C of TMD 1 [kN s/m]")
-    b.set_xlabel("time [h]")
-    a.legend(fontsize=8)
-    fig.tight_layout()
-    return fig
 
 
 def fig14_split_response(run, test, *, dofs=("PtfmHeave", "PtfmPitch", "TwrBsMyt")):
@@ -112,7 +33,7 @@ def fig14_split_response(run, test, *, dofs=("PtfmHeave", "PtfmPitch", "TwrBsMyt
         ax.plot(t / 3600, run[dof], color="k", lw=0.4, label="total")
         for ss in parts["sea_state"].values:
             ax.plot(t / 3600, parts.sel(sea_state=ss), lw=0.4, label=str(ss))
-        name, unit = _label(dof)
+        name, unit = dof_label(dof)
         ax.set_ylabel(f"{name} [{unit}]")
     axes[0, 0].legend(ncol=5, fontsize=7, loc="upper left")
     axes[-1, 0].set_xlabel("time [h]")
@@ -133,7 +54,7 @@ def fig15_rao(resp, *, controller="fixed"):
         rao = resp[f"rao_{dof}"].sel(controller=controller)
         for ss in resp["sea_state"].values:
             ax.plot(period, rao.sel(sea_state=ss), label=str(ss))
-        name, _ = _label(dof)
+        name, _ = dof_label(dof)
         ax.set_title(name)
         ax.set_xlabel("period [s]")
         ax.set_ylabel(f"RAO [{rao.attrs['units']}]")
@@ -163,7 +84,7 @@ def _ratio_axes(resp, comparisons, title):
             for ss in resp["sea_state"].values:
                 ax.plot(period, r.sel(sea_state=ss), "o-", ms=3, lw=1, label=str(ss))
             ax.axhline(1.0, color="k", lw=0.8)
-            name, _ = _label(dof)
+            name, _ = dof_label(dof)
             ax.set_title(f"{name}: {comp}")
             ax.set_ylabel("dA1/dA2 [-]")
             ax.set_xlim(2, 25)
@@ -241,7 +162,7 @@ def fig18_fssc_vs_cssc(resp):
             )
         ax.set_yticks(range(len(names)), names)
         ax.set_xlabel("period [s]")
-        ax.set_title(f"{_label(dof)[0]}: FSSC/CSSC (blue < 1 < red)")
+        ax.set_title(f"{dof_label(dof)[0]}: FSSC/CSSC (blue < 1 < red)")
         ax.set_xlim(2, 25)
     fig.tight_layout()
     return fig

@@ -1,16 +1,16 @@
-"""Figures of the characterization stage: fig 12 (mooring offset test) and fig 13 (free
-decays). Each ``fig*`` function takes a dataset and returns a matplotlib Figure; save it with
-:func:`fowtwin.plots.save_figure` (atomic, no timestamps)."""
+"""Figures of the characterization stage: figs 12 (mooring offset test) and 13 (free decays)
+of the reference study (see :mod:`fowtwin.plots`).
+"""
 
 from __future__ import annotations
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-__all__ = ["fig12_mooring_offset", "fig13_free_decay"]
+__all__ = [
+    "fig12_mooring_offset",
+    "fig13_free_decay",
+]
 
 
 def fig12_mooring_offset(offset):

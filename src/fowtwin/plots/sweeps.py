@@ -1,16 +1,17 @@
-"""Summary figure of a parameter sweep (``results/figures/sweep_{name}.png``)."""
+"""Summary figure of a parameter sweep (``results/figures/sweep_{name}.png``); sweeps are not
+part of the reference study.
+"""
 
 from __future__ import annotations
 
-import matplotlib
+import itertools
 
-matplotlib.use("Agg")
-import itertools  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-__all__ = ["sweep_summary"]
+__all__ = [
+    "sweep_summary",
+]
 
 
 def sweep_summary(ds, *, summaries, title):
