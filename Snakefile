@@ -19,6 +19,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/waves.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/characterization.smk"
+include: "workflow/rules/ga.smk"
 include: "workflow/rules/detection.smk"
 include: "workflow/rules/lookup.smk"
 include: "workflow/rules/schedule.smk"
@@ -26,6 +27,10 @@ include: "workflow/rules/runs.smk"
 include: "workflow/rules/postpro.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/report.smk"
+
+
+localrules:
+    all,
 
 
 rule all:

@@ -1,14 +1,19 @@
-"""Snakemake script: RAOs, bin areas and controller ratios per block of one test."""
+"""Snakemake script: RAOs, bin areas and controller ratios per block of one test, and its
+Table 7 (energy-weighted FSSC/CSSC bin ratios per sea state and DOF)."""
 
-from fowtwin.io import read_dataset, write_dataset
+from fowtwin.io import read_dataset, write_dataset, write_table
 from fowtwin.logs import script_logger
-from fowtwin.postpro import response_dataset
+from fowtwin.postpro import response_dataset, weighted_table
+from fowtwin.workflow import inherit_engine
 
 script_logger(snakemake.log[0])
-p = snakemake.params
+p, o = snakemake.params, snakemake.output
 runs = {
     c: read_dataset(f, required=p.dofs)
     for c, f in zip(p.controllers, snakemake.input.runs, strict=True)
 }
 resp = response_dataset(runs, read_dataset(snakemake.input.test), **p.options)
-write_dataset(resp, snakemake.output.responses, provenance=p.provenance)
+prov = inherit_engine(p.provenance, *(r.attrs for r in runs.values()))
+write_dataset(resp, o.responses, provenance=prov)
+table = weighted_table(read_dataset(o.responses))
+write_table(table, o.csv, md_path=o.md, float_format="%.3f")

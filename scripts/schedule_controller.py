@@ -1,21 +1,34 @@
-"""Snakemake script: the K/C schedule of one controller on one test (fig 9, eqs 8-10)."""
+"""Snakemake script: the K/C schedule of one controller on one test (fig 9, eqs 8-10) and
+the engine case file of that run."""
 
+from fowtwin.engines import case_to_dataset
 from fowtwin.io import read_dataset, write_dataset
 from fowtwin.logs import script_logger
 from fowtwin.schedule import controller_schedule, ideal_calibration, read_calibration
+from fowtwin.schedule import run_case
+from fowtwin.workflow import inherit_engine
 
 script_logger(snakemake.log[0])
-i, p = snakemake.input, snakemake.params
+i, p, w = snakemake.input, snakemake.params, snakemake.wildcards
 cal = read_calibration(i.calibration[0]) if i.calibration else ideal_calibration(p.mass)
 detection = (
     read_dataset(i.detection[0], required=["Te_detected"]) if i.detection else None
 )
+lookup = read_dataset(i.lookup)
 sched = controller_schedule(
     p.controller,
-    read_dataset(i.lookup),
+    lookup,
     calibration=cal,
     mass=p.mass,
     detection=detection,
     fixed_sea_state=p.fixed_sea_state,
 )
-write_dataset(sched, snakemake.output.schedule, provenance=p.provenance)
+prov = inherit_engine(p.provenance, lookup.attrs)
+write_dataset(sched, snakemake.output.schedule, provenance=prov)
+case = run_case(
+    read_dataset(i.test),
+    read_dataset(snakemake.output.schedule),
+    name=f"{w.controller}_{w.test}",
+    **p.run,
+)
+write_dataset(case_to_dataset(case), snakemake.output.case, provenance=prov)

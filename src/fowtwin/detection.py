@@ -55,8 +55,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from fowtwin.ga import failure_settings, problem_settings
-from fowtwin.io import read_dataset, write_dataset, write_table
+from fowtwin.io import read_dataset
 from fowtwin.waves import zero_upcrossing_waves
 
 logger = logging.getLogger(__name__)
@@ -72,13 +71,10 @@ __all__ = [
     "detection_dataset",
     "evaluation_instants",
     "ga_evaluator",
-    "ga_problem",
     "objective",
     "polynomial_weight",
     "best_parameters",
-    "run_detection",
     "table3",
-    "write_table3",
 ]
 
 #: Detector name -> its parameters (genes), in order.
@@ -512,7 +508,7 @@ def ga_evaluator(
     forecast="designed",
     min_waves=3,
 ):
-    """Evaluator factory for :func:`fowtwin.ga.run_checkpoint_step` (``"fowtwin.detection:ga_evaluator"``).
+    """Evaluator factory of the detection GAs (``"fowtwin.detection:ga_evaluator"``).
 
     Parameters
     ----------
@@ -546,63 +542,6 @@ def ga_evaluator(
 
 #: Units of the detector parameters.
 PARAMETER_UNITS = {"P1": "s", "P2": "1", "P3": "s", "P4": "1"}
-
-
-def ga_problem(
-    scheme,
-    train_path,
-    *,
-    genes,
-    generations,
-    ga_settings,
-    update_interval_s,
-    min_waves=3,
-    forecast="designed",
-):
-    """A GA problem entry (for the workflow's ``GA_PROBLEMS``) tuning one detector on one test.
-
-    Parameters
-    ----------
-    scheme : {"cssc", "fssc"}
-    train_path : str
-        Test train file.
-    genes : Mapping
-        {P: [low, high]} (Table 2).
-    generations : int
-    ga_settings : Mapping
-        Population, seed, operators (see :class:`fowtwin.ga.Problem`).
-    update_interval_s, min_waves, forecast
-        See :class:`DetectionObjective`.
-
-    Returns
-    -------
-    dict
-        ``problem`` (settings for :meth:`fowtwin.ga.Problem.from_mapping`), ``mode``
-        (``ga_settings["mode"]``, default ``"batch"``), ``evaluator``
-        (``"fowtwin.detection:ga_evaluator"``), ``inputs`` ({"train": path}) and
-        ``options`` (keyword arguments of :func:`ga_evaluator`).
-    """
-    _check_scheme(scheme)
-    bounds = {
-        k: {"low": float(lo), "high": float(hi), "units": PARAMETER_UNITS[k]}
-        for k, (lo, hi) in dict(genes).items()
-    }
-    return {
-        "problem": problem_settings(bounds, ga_settings, generations=generations),
-        "mode": dict(ga_settings).get("mode", "batch"),
-        "failure": failure_settings(ga_settings),
-        "evaluator": "fowtwin.detection:ga_evaluator",
-        "inputs": {"train": str(train_path)},
-        "options": {
-            "scheme": scheme,
-            "gene_names": list(bounds),
-            "update_interval_s": float(update_interval_s),
-            "past_max_s": bounds["P1"]["high"],
-            "future_max_s": bounds["P3"]["high"] if "P3" in bounds else 0.0,
-            "forecast": forecast,
-            "min_waves": int(min_waves),
-        },
-    }
 
 
 def _forecast(name):
@@ -741,72 +680,3 @@ def table3(datasets):
             }
         )
     return pd.DataFrame(rows, columns=["scheme", "test", "P1", "P2", "P3", "P4", "Obj"])
-
-
-def write_table3(paths, csv_path, md_path):
-    """Read detection datasets and write Table 3 (CSV and Markdown).
-
-    Rows are ordered scheme (CSSC, FSSC, PSSC, as in the study with PSSC added), then test.
-
-    Parameters
-    ----------
-    paths : iterable of path-like
-    csv_path, md_path : path-like
-
-    Returns
-    -------
-    pandas.DataFrame
-    """
-    df = table3([read_dataset(p) for p in paths])
-    order = {"CSSC": 0, "FSSC": 1, "PSSC": 2}
-    df = df.sort_values(
-        ["scheme", "test"], key=lambda c: c.map(order) if c.name == "scheme" else c
-    )
-    df = df.reset_index(drop=True)
-    write_table(df, csv_path, md_path=md_path)
-    logger.info("Table 3:\n%s", df.to_string(index=False))
-    return df
-
-
-def run_detection(
-    train_path,
-    best_path,
-    output,
-    *,
-    scheme,
-    test,
-    update_interval_s,
-    forecast="designed",
-    min_waves=3,
-    provenance=None,
-):
-    """Workflow entry: evaluate a scheme with a GA result's best parameters and write it.
-
-    Parameters
-    ----------
-    train_path, best_path, output : path-like
-        Test train, ``ga/{problem}/best.nc``, and the ``detection/{scheme}_{test}.nc`` to
-        write.
-    scheme, test, update_interval_s, forecast, min_waves
-        See :func:`detection_dataset`.
-    provenance : Mapping, optional
-
-    Returns
-    -------
-    xarray.Dataset
-    """
-
-    train = read_dataset(train_path, required=["Wave1Elev", "Hs_target", "Tp_target"])
-    best = read_dataset(best_path, required=["ga_best_genes"])
-    ds = detection_dataset(
-        train,
-        best_parameters(best, scheme),
-        scheme=scheme,
-        update_interval_s=update_interval_s,
-        forecast=forecast,
-        min_waves=min_waves,
-        test=test,
-    )
-    ds.attrs["ga_result"] = str(best_path)
-    write_dataset(ds, output, provenance=provenance)
-    return ds

@@ -227,7 +227,7 @@ def ga_evaluator(
     fidelity="simplified",
     weights=None,
     engine="surrogate",
-    engine_options=None,
+    engine_settings=None,
 ):
     """Evaluator factory of the lookup GA (``"fowtwin.lookup:ga_evaluator"``).
 
@@ -252,12 +252,15 @@ def ga_evaluator(
         The surrogate evaluates a whole population in one frequency-domain batch call; any
         other engine runs one case per individual through its ``simulate_batch`` (the
         workflow then runs the GA in scatter mode, one job per individual).
-    engine_options : Mapping, optional
-        Keyword options of the engine's ``simulate_batch`` (not used by the surrogate).
+    engine_settings : Mapping, optional
+        Settings of the engine (:func:`fowtwin.workflow.engine_settings`, without file
+        paths); today passed to a non-surrogate engine's ``simulate_batch``.
 
     Returns
     -------
     PitchObjective
+        With ``provenance``: the ``engine`` and its ``engine_version`` (recorded in the GA
+        files).
     """
     from fowtwin.io import read_dataset
 
@@ -271,6 +274,7 @@ def ga_evaluator(
         from fowtwin.engines.surrogate import load_model, simulate_constant
 
         model = load_model(inputs["model"])
+        version = model.version
 
         def simulate(elev, k, c):
             return simulate_constant(
@@ -279,8 +283,9 @@ def ga_evaluator(
     else:
         from fowtwin.engines import Case, constant_schedule, get_engine
 
-        batch = get_engine(engine).simulate_batch
-        options = dict(engine_options or {})
+        module = get_engine(engine)
+        batch, version = module.simulate_batch, getattr(module, "__version__", "unknown")
+        options = dict(engine_settings or {})
 
         def simulate(elev, k, c):
             cases = [
@@ -296,7 +301,7 @@ def ga_evaluator(
             runs = batch(cases, **options)
             return xr.concat([r[channels] for r in runs], dim="case")
 
-    return PitchObjective(
+    objective = PitchObjective(
         elevation,
         analysis_start=region["analysis_start"] - region["start"],
         te=te,
@@ -304,68 +309,8 @@ def ga_evaluator(
         simulate=simulate,
         weights=weights,
     )
-
-
-def ga_problem(
-    sea_state,
-    train_path,
-    model_path,
-    *,
-    ga_settings,
-    generations,
-    n_waves,
-    ramp_s,
-    mass,
-    dt,
-    fidelity="simplified",
-    weights=None,
-    zeta_bounds=(0.0, 1.0),
-    engine="surrogate",
-    engine_options=None,
-):
-    """A GA problem entry (for the workflow's ``GA_PROBLEMS``) finding ζ of one block.
-
-    With an engine other than the surrogate the GA runs in scatter mode (one workflow job per
-    individual, so a cluster runs a whole population at once) whatever ``ga_settings["mode"]``
-    says, and the surrogate's model file is not an input.
-
-    Returns
-    -------
-    dict
-        ``problem``, ``mode``, ``failure``, ``evaluator`` (``"fowtwin.lookup:ga_evaluator"``),
-        ``inputs`` and ``options``, as :func:`fowtwin.detection.ga_problem`.
-    """
-    from fowtwin.ga import failure_settings, problem_settings
-
-    genes = {
-        "zeta": {
-            "low": float(zeta_bounds[0]),
-            "high": float(zeta_bounds[1]),
-            "units": "1",
-        }
-    }
-    surrogate = engine == "surrogate"
-    inputs = {"train": str(train_path)}
-    if surrogate:
-        inputs["model"] = str(model_path)
-    return {
-        "problem": problem_settings(genes, ga_settings, generations=generations),
-        "mode": dict(ga_settings).get("mode", "batch") if surrogate else "scatter",
-        "failure": failure_settings(ga_settings),
-        "evaluator": "fowtwin.lookup:ga_evaluator",
-        "inputs": inputs,
-        "options": {
-            "sea_state": sea_state,
-            "n_waves": int(n_waves),
-            "ramp_s": float(ramp_s),
-            "mass": float(mass),
-            "dt": float(dt),
-            "fidelity": fidelity,
-            "weights": dict(weights) if weights else None,
-            "engine": engine,
-            "engine_options": dict(engine_options or {}),
-        },
-    }
+    objective.provenance = {"engine": engine, "engine_version": str(version)}
+    return objective
 
 
 def region_dataset(train, region, *, sea_state):

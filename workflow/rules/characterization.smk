@@ -3,6 +3,12 @@
 # system identification with its calibration f0 = a k^b (eq. 10, Table 5), on the surrogate.
 
 
+localrules:
+    characterization_static,
+    characterization_figures,
+    characterization,
+
+
 rule characterization_static:
     input:
         model="results/model/surrogate.nc",
@@ -29,7 +35,9 @@ rule characterization_offset:
     params:
         offset=config["characterization"]["offset"],
         deck_dir=config["engine"]["deck_dir"],
-        provenance=prov("characterization", "engine", "tmd"),
+        provenance=prov(
+            "characterization.offset", "engine.deck_dir", engine="surrogate"
+        ),
     script:
         "../../scripts/characterization_offset.py"
 
@@ -43,7 +51,7 @@ rule characterization_free_decay:
         "logs/characterization/characterization_free_decay.log",
     params:
         free_decay=config["characterization"]["free_decay"],
-        provenance=prov("characterization", "engine", "tmd"),
+        provenance=prov("characterization.free_decay", engine="surrogate"),
     script:
         "../../scripts/characterization_free_decay.py"
 
@@ -63,7 +71,7 @@ rule characterization_tmd_sid:
         "logs/characterization/characterization_tmd_sid.log",
     params:
         sid=config["characterization"]["tmd_sid"],
-        provenance=prov("characterization", "engine", "tmd"),
+        provenance=prov("characterization.tmd_sid", engine="surrogate"),
     script:
         "../../scripts/characterization_tmd_sid.py"
 

@@ -1,58 +1,29 @@
-# Workflow plumbing only: wildcard constraints, provenance and target helpers.
-# Physics and file parsing live in the fowtwin package.
-from fowtwin.engines import resolve_engine
-from fowtwin.io import provenance as _provenance
+# Workflow plumbing only: the study's lists, the engine, the GA problems, wildcard constraints
+# and provenance, all from fowtwin.workflow. Every stage file uses these names and defines
+# none that another stage file uses, so the stage files can be included in any order.
+import fowtwin.workflow as fw
+
+CONTROLLERS = fw.controllers(config)
+TESTS = fw.tests(config)
+SEA_STATES = list(config["sea_states"])
+GA_SCHEMES = fw.ga_schemes(config)
+DETECTION_SCHEMES = fw.detection_schemes(config)
+FIG_TEST = fw.fig_test(config)
+SYNTHESIS = fw.synthesis(config)
+SYNTHESIS_KEYS = [f"waves.{k}" for k in fw.SYNTHESIS_KEYS]
+# The engine every simulation runs on (engine.name: auto resolved once, with a logged warning
+# when it falls back to the surrogate), its files as rule inputs and its run options.
+ENGINE = fw.resolved_engine(config)
+ENGINE_INPUTS = fw.engine_inputs(ENGINE)
+RUN_OPTIONS = fw.run_options(config, ENGINE)
+# GA problem name -> fowtwin.workflow.GAProblemSpec (detection and lookup; rules in ga.smk).
+GA_PROBLEMS = fw.ga_problems(config, engine=ENGINE)
 
 
 wildcard_constraints:
-    sea_state="|".join(config["sea_states"]),
-    test="|".join(config["tests"]),
-    seed=r"\d+",
-    duration="|".join(config["waves"]["durations"]),
+    **fw.wildcard_constraints(config, GA_PROBLEMS),
 
 
-def prov(*sections):
-    """Provenance attrs for outputs that depend on the named config sections."""
-    return _provenance("+".join(sections), {s: config.get(s) for s in sections})
-
-
-SYNTHESIS_KEYS = (
-    "dt",
-    "n_components",
-    "alpha",
-    "cutoff",
-    "cutoff_fraction",
-    "apply_c_cal",
-)
-
-
-def synthesis():
-    """Wave-synthesis settings shared by every train."""
-    return {k: config["waves"][k] for k in SYNTHESIS_KEYS}
-
-
-def reference_trains():
-    """(sea_state, seed) -> path of the reference (3h) train, in config order."""
-    return {
-        (ss, seed): f"results/waves/trains/{ss}_seed{seed}_3h.nc"
-        for ss in config["sea_states"]
-        for seed in config["waves"]["seeds"]
-    }
-
-
-# The engine every simulation runs on (engine: auto resolved once, with a logged warning when
-# it falls back to the surrogate) and the keyword options its simulate() takes.
-RUN_ENGINE = resolve_engine(
-    config["engine"]["name"], config["engine"]["openfast"]["executable"]
-)
-RUN_OPTIONS = {
-    # engine.surrogate holds model-building settings (engine stage); simulate takes model=
-    "surrogate": {},
-    "openfast": {
-        **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
-        "work_dir": "results/runs/openfast",
-        "deck_dir": config["engine"]["deck_dir"],
-        "tmd_mass": config["tmd"]["mass"],
-        "stc_files": config["tmd"].get("stc_files"),
-    },
-}[RUN_ENGINE]
+def prov(*keys, **values):
+    """Provenance of a rule's outputs: exactly the config keys it uses (plus resolved values)."""
+    return fw.provenance(config, keys, values=values)

@@ -1,6 +1,10 @@
 # Engine stage (DESIGN section 3): the built-in surrogate's model, built from the base deck.
 
 
+localrules:
+    engine,
+
+
 rule build_surrogate:
     output:
         model="results/model/surrogate.nc",
@@ -11,7 +15,9 @@ rule build_surrogate:
         tmd_mass=config["tmd"]["mass"],
         stc_files=config["tmd"]["stc_files"],
         surrogate=config["engine"]["surrogate"],
-        provenance=prov("engine", "tmd"),
+        provenance=prov(
+            "engine.deck_dir", "tmd.mass", "tmd.stc_files", "engine.surrogate"
+        ),
     script:
         "../../scripts/build_surrogate.py"
 

@@ -2,12 +2,23 @@
 # "CSSC v. FSSC", figs 14-18, eqs 11-14, Table 7).
 
 
+localrules:
+    postpro_outputs,
+    postpro,
+
+
 rule postpro_responses:
     input:
         runs=expand("results/runs/{controller}_{{test}}.nc", controller=CONTROLLERS),
         test="results/waves/test_{test}.nc",
     output:
         responses="results/postpro/responses_{test}.nc",
+        csv=report(
+            "results/tables/table7_weighted_{test}.csv",
+            caption="../report/table7_test.rst",
+            category="Post-processing",
+        ),
+        md="results/tables/table7_weighted_{test}.md",
     log:
         "logs/postpro/postpro_responses/{test}.log",
     params:
@@ -20,64 +31,33 @@ rule postpro_responses:
             "bin_width": config["postpro"]["bin_width_hz"],
             "skip_s": config["postpro"]["skip_s"],
         },
-        provenance=prov("postpro", "schedule", "runs"),
+        provenance=prov(
+            "schedule.controllers",
+            "postpro.dofs",
+            "postpro.segment_s",
+            "postpro.threshold",
+            "postpro.bin_width_hz",
+            "postpro.skip_s",
+        ),
     script:
         "../../scripts/postpro_responses.py"
 
 
-rule postpro_steepness:
-    input:
-        test="results/waves/test_{test}.nc",
-    output:
-        steepness="results/postpro/steepness_{test}.nc",
-    log:
-        "logs/postpro/postpro_steepness/{test}.log",
-    params:
-        window=config["postpro"]["steepness_window"],
-        provenance=prov("postpro", "tests"),
-    script:
-        "../../scripts/postpro_steepness.py"
-
-
-rule table7_weighted:
-    input:
-        responses="results/postpro/responses_{test}.nc",
-    output:
-        csv=report(
-            "results/tables/table7_weighted_{test}.csv",
-            caption="../report/table7_test.rst",
-            category="Post-processing",
-        ),
-        md="results/tables/table7_weighted_{test}.md",
-    log:
-        "logs/postpro/table7_weighted/{test}.log",
-    script:
-        "../../scripts/postpro_table7.py"
-
-
-rule table7_study:
+# Responses of one test and its Table 7 in one job (above); the figure test's steepness
+# statistics, the study's Table 7 and figs 14-18 in one job (below).
+rule postpro_outputs:
     input:
         responses=f"results/postpro/responses_{FIG_TEST}.nc",
+        test=f"results/waves/test_{FIG_TEST}.nc",
+        fixed=f"results/runs/fixed_{FIG_TEST}.nc",
     output:
+        steepness=f"results/postpro/steepness_{FIG_TEST}.nc",
         csv=report(
             "results/tables/table7_weighted.csv",
             caption="../report/table7.rst",
             category="Post-processing",
         ),
         md="results/tables/table7_weighted.md",
-    log:
-        "logs/postpro/table7_study.log",
-    script:
-        "../../scripts/postpro_table7.py"
-
-
-rule postpro_figures:
-    input:
-        responses=f"results/postpro/responses_{FIG_TEST}.nc",
-        steepness=f"results/postpro/steepness_{FIG_TEST}.nc",
-        test=f"results/waves/test_{FIG_TEST}.nc",
-        fixed=f"results/runs/fixed_{FIG_TEST}.nc",
-    output:
         fig14=report(
             "results/figures/fig14_split_response.png",
             caption="../report/fig14.rst",
@@ -104,14 +84,16 @@ rule postpro_figures:
             category="Post-processing",
         ),
     log:
-        "logs/postpro/postpro_figures.log",
+        "logs/postpro/postpro_outputs.log",
+    params:
+        window=config["postpro"]["steepness_window"],
+        provenance=prov("postpro.steepness_window"),
     script:
-        "../../scripts/postpro_figures.py"
+        "../../scripts/postpro_outputs.py"
 
 
 rule postpro:
     input:
-        expand("results/postpro/responses_{test}.nc", test=config["tests"]),
-        expand("results/tables/table7_weighted_{test}.csv", test=config["tests"]),
-        rules.table7_study.output,
-        rules.postpro_figures.output,
+        expand("results/postpro/responses_{test}.nc", test=TESTS),
+        expand("results/tables/table7_weighted_{test}.csv", test=TESTS),
+        rules.postpro_outputs.output,

@@ -2,8 +2,6 @@
 # every output a rule marks with report(..., caption="../report/<name>.rst", category=...);
 # the `archive` target bundles the outputs of `rule all` with the resolved config, a
 # provenance file and a SHA-256 manifest (fowtwin.archive; check with `fowtwin verify`).
-from fowtwin.archive import archive_name
-
 
 report: "../report/workflow.rst"
 
@@ -12,7 +10,7 @@ rule archive:
     input:
         files=lambda w: sorted(set(rules.all.input)),
     output:
-        archive=f"results/archive/{archive_name(config['study'], config)}",
+        archive=f"results/archive/{fw.archive_name(config['study'], config)}",
     log:
         "logs/report/archive.log",
     params:

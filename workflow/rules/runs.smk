@@ -2,29 +2,33 @@
 # of the config. A later stage requests a simulation by writing results/cases/{case}.nc
 # (fowtwin.engines.case_to_dataset) and depending on results/runs/{case}.nc. OpenFAST case
 # folders live under results/runs/openfast/{case_id}/ (finished ones are reused).
-# RUN_ENGINE and RUN_OPTIONS (the resolved engine and its options) are set in common.smk.
+# ENGINE, ENGINE_INPUTS (its files) and RUN_OPTIONS (its options) are set in common.smk.
+
+
+localrules:
+    runs,
 
 
 rule simulate_case:
     input:
         case="results/cases/{case}.nc",
-        model=["results/model/surrogate.nc"] if RUN_ENGINE == "surrogate" else [],
+        model=list(ENGINE_INPUTS.values()),
     output:
         run="results/runs/{case}.nc",
     log:
         "logs/runs/simulate_case/{case}.log",
     wildcard_constraints:
         case=r"[A-Za-z0-9][A-Za-z0-9_.-]*",
-    retries: config["engine"]["openfast"]["retries"] if RUN_ENGINE == "openfast" else 0
+    retries: fw.run_retries(config, ENGINE)
     threads: 1
     resources:
         # in the rule (not only the profile) so that renamed sweep-point copies keep them
         runtime=int(config["engine"]["openfast"]["timeout_s"] // 60) + 10,
         mem_mb=4000,
     params:
-        engine=RUN_ENGINE,
+        engine=ENGINE,
         options=RUN_OPTIONS,
-        provenance=prov("engine", "tmd"),
+        provenance=prov(engine=ENGINE, options=RUN_OPTIONS),
     script:
         "../../scripts/simulate_case.py"
 
@@ -35,6 +39,6 @@ rule runs:
     input:
         expand(
             "results/runs/{controller}_{test}.nc",
-            controller=config["schedule"]["controllers"],
-            test=config["tests"],
+            controller=CONTROLLERS,
+            test=TESTS,
         ),

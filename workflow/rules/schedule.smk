@@ -1,11 +1,16 @@
 # Schedule stage (paper: eqs 8-10, fig 9, Table 5): K(t), C(t) of the three TMDs for every
 # controller and test, and the engine case file that the runs stage simulates.
-CONTROLLERS = config["schedule"]["controllers"]
-FIG_TEST = "gradual" if "gradual" in config["tests"] else next(iter(config["tests"]))
 
 
+localrules:
+    fig09_kc_schedule,
+    schedule,
+
+
+# The schedule of one controller on one test and its engine case file in one job.
 rule tmd_schedule:
     input:
+        test="results/waves/test_{test}.nc",
         lookup="results/lookup/lookup.nc",
         detection=lambda w: (
             []
@@ -19,34 +24,19 @@ rule tmd_schedule:
         ),
     output:
         schedule="results/schedules/{controller}_{test}.nc",
+        case="results/cases/{controller}_{test}.nc",
     log:
         "logs/schedule/tmd_schedule/{controller}_{test}.log",
-    wildcard_constraints:
-        controller="fixed|pssc|cssc|fssc",
     params:
         controller=lambda w: w.controller,
         mass=config["tmd"]["mass"],
         fixed_sea_state=config["schedule"]["fixed_sea_state"],
-        provenance=prov("schedule", "lookup", "detection", "tmd"),
+        run=config["runs"],
+        provenance=prov(
+            "tmd.mass", "schedule.fixed_sea_state", "schedule.calibration", "runs"
+        ),
     script:
         "../../scripts/schedule_controller.py"
-
-
-rule controller_case:
-    input:
-        test="results/waves/test_{test}.nc",
-        schedule="results/schedules/{controller}_{test}.nc",
-    output:
-        case="results/cases/{controller}_{test}.nc",
-    log:
-        "logs/schedule/controller_case/{controller}_{test}.log",
-    wildcard_constraints:
-        controller="fixed|pssc|cssc|fssc",
-    params:
-        run=config["runs"],
-        provenance=prov("schedule", "runs"),
-    script:
-        "../../scripts/schedule_case.py"
 
 
 rule fig09_kc_schedule:
@@ -76,6 +66,6 @@ rule schedule:
         expand(
             "results/schedules/{controller}_{test}.nc",
             controller=CONTROLLERS,
-            test=config["tests"],
+            test=TESTS,
         ),
         rules.fig09_kc_schedule.output,

@@ -7,20 +7,19 @@
 # Points have an empty `sweeps:` section, so this file declares nothing inside a point.
 from snakemake.utils import Paramspace
 
-from fowtwin.sweeps import module_name, point_config, sweep_points
 
 SWEEPS = {}
 for _sweep, _spec in config["sweeps"].items():
     if not _spec["active"]:
         continue
-    _space = Paramspace(sweep_points(_spec), filename_params="*")
+    _space = Paramspace(fw.sweep_points(_spec), filename_params="*")
     SWEEPS[_sweep] = {
         "spec": _spec,
         "points": list(_space.instance_patterns),
         "values": _space.dataframe.to_dict("records"),
     }
     for _point, _values in zip(SWEEPS[_sweep]["points"], SWEEPS[_sweep]["values"]):
-        _module = module_name(_sweep, _point)
+        _module = fw.module_name(_sweep, _point)
         _prefixes = {
             "results/": f"results/sweeps/{_sweep}/{_point}/",
             "logs/": f"logs/sweeps/{_sweep}/{_point}/",
@@ -31,11 +30,16 @@ for _sweep, _spec in config["sweeps"].items():
             snakefile:
                 "../../Snakefile"
             config:
-                point_config(config, _spec, _values)
+                fw.point_config(config, _spec, _values)
             replace_prefix:
                 _prefixes
 
         use rule * from _module exclude all as _module*
+
+
+localrules:
+    sweep_figure,
+    sweeps,
 
 
 rule sweep_aggregate:
@@ -56,7 +60,7 @@ rule sweep_aggregate:
         parameters=lambda w: SWEEPS[w.name]["spec"]["parameters"],
         combine=lambda w: SWEEPS[w.name]["spec"]["combine"],
         aggregate=lambda w: SWEEPS[w.name]["spec"]["aggregate"],
-        provenance=lambda w: prov("sweeps"),
+        provenance=lambda w: prov(f"sweeps.{w.name}"),
     script:
         "../../scripts/sweep_aggregate.py"
 

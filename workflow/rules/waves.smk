@@ -2,6 +2,11 @@
 # convergence, sea-state-varying test trains.
 
 
+localrules:
+    wave_figures,
+    waves,
+
+
 rule spectra:
     output:
         spectra="results/waves/spectra.nc",
@@ -14,24 +19,29 @@ rule spectra:
             "alpha": config["waves"]["alpha"],
             "cutoff_fraction": config["waves"]["cutoff_fraction"],
         },
-        provenance=prov("waves", "sea_states"),
+        provenance=prov(
+            "sea_states", "waves.spectrum_df", "waves.alpha", "waves.cutoff_fraction"
+        ),
     script:
         "../../scripts/waves_spectra.py"
 
 
+# The trains of every sea-state block for one seed, one file per block and duration. The job
+# of a seed does not depend on the other seeds, so adding a seed leaves the others in place.
 rule synthesize_wave_train:
     output:
         trains=expand(
-            "results/waves/trains/{{sea_state}}_seed{{seed}}_{duration}.nc",
+            "results/waves/trains/{sea_state}_seed{{seed}}_{duration}.nc",
+            sea_state=SEA_STATES,
             duration=config["waves"]["durations"],
         ),
     log:
-        "logs/waves/synthesize_wave_train/{sea_state}_seed{seed}.log",
+        "logs/waves/synthesize_wave_train/seed{seed}.log",
     params:
-        spec=lambda w: config["sea_states"][w.sea_state],
+        sea_states=config["sea_states"],
         durations=config["waves"]["durations"],
-        synthesis=synthesis(),
-        provenance=prov("waves", "sea_states"),
+        synthesis=SYNTHESIS,
+        provenance=prov("sea_states", "waves.durations", *SYNTHESIS_KEYS),
     script:
         "../../scripts/waves_train.py"
 
@@ -39,13 +49,13 @@ rule synthesize_wave_train:
 rule duration_convergence:
     input:
         spectra="results/waves/spectra.nc",
-        trains=list(reference_trains().values()),
+        trains=list(fw.reference_trains(config).values()),
     output:
         convergence="results/waves/duration_convergence.nc",
     log:
         "logs/waves/duration_convergence.log",
     params:
-        train_keys=list(reference_trains()),
+        train_keys=list(fw.reference_trains(config)),
         convergence={
             "dt": config["waves"]["dt"],
             "short_s": config["waves"]["durations"]["1h"],
@@ -60,7 +70,14 @@ rule duration_convergence:
                 )
             ],
         },
-        provenance=prov("waves", "sea_states"),
+        provenance=prov(
+            "sea_states",
+            "waves.seeds",
+            "waves.dt",
+            "waves.durations",
+            "waves.welch_segment_s",
+            "waves.convergence_step_s",
+        ),
     script:
         "../../scripts/waves_convergence.py"
 
@@ -73,8 +90,8 @@ rule test_train:
     params:
         test=lambda w: config["tests"][w.test],
         sea_states=config["sea_states"],
-        synthesis=synthesis(),
-        provenance=prov("waves", "sea_states", "tests"),
+        synthesis=SYNTHESIS,
+        provenance=lambda w: prov(f"tests.{w.test}", "sea_states", *SYNTHESIS_KEYS),
     script:
         "../../scripts/waves_test.py"
 
@@ -83,7 +100,7 @@ rule wave_figures:
     input:
         spectra="results/waves/spectra.nc",
         convergence="results/waves/duration_convergence.nc",
-        tests=expand("results/waves/test_{test}.nc", test=config["tests"]),
+        tests=expand("results/waves/test_{test}.nc", test=TESTS),
     output:
         fig01=report(
             "results/figures/fig01_duration_error.png",
@@ -108,7 +125,7 @@ rule wave_figures:
     log:
         "logs/waves/wave_figures.log",
     params:
-        tests=list(config["tests"]),
+        tests=TESTS,
     script:
         "../../scripts/waves_figures.py"
 
@@ -118,10 +135,10 @@ rule waves:
         rules.spectra.output,
         expand(
             "results/waves/trains/{sea_state}_seed{seed}_{duration}.nc",
-            sea_state=config["sea_states"],
+            sea_state=SEA_STATES,
             seed=config["waves"]["seeds"],
             duration=config["waves"]["durations"],
         ),
         rules.duration_convergence.output,
-        expand("results/waves/test_{test}.nc", test=config["tests"]),
+        expand("results/waves/test_{test}.nc", test=TESTS),
         rules.wave_figures.output,

@@ -1,0 +1,20 @@
+"""Snakemake script: steepness statistics (fig 17 data), the study's Table 7 and figs 14-18
+of the figure test."""
+
+from fowtwin import plots_postpro as fp
+from fowtwin.io import read_dataset, write_dataset, write_table
+from fowtwin.logs import script_logger
+from fowtwin.postpro import steepness_dataset, weighted_table
+
+script_logger(snakemake.log[0])
+i, o, p = snakemake.input, snakemake.output, snakemake.params
+resp, test = read_dataset(i.responses), read_dataset(i.test)
+write_dataset(
+    steepness_dataset(test, window=p.window), o.steepness, provenance=p.provenance
+)
+write_table(weighted_table(resp), o.csv, md_path=o.md, float_format="%.3f")
+fp.save_figure(fp.fig14_split_response(read_dataset(i.fixed), test), o.fig14)
+fp.save_figure(fp.fig15_rao(resp), o.fig15)
+fp.save_figure(fp.fig16_ratio_vs_fixed(resp), o.fig16)
+fp.save_figure(fp.fig17_steepness(read_dataset(o.steepness)), o.fig17)
+fp.save_figure(fp.fig18_fssc_vs_cssc(resp), o.fig18)

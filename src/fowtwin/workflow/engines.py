@@ -1,0 +1,110 @@
+"""The engine of the study's simulations, its settings and the files it needs as inputs.
+
+Contract with :mod:`fowtwin.engines`: ``get_engine(name, **settings)`` returns an engine
+object with ``name``, ``version``, ``simulate(case)``, ``simulate_batch(cases)`` and
+``simulate_constant(...)``. The settings of a rule are :func:`engine_settings` (plain
+values, no file paths) plus the rule's inputs named in :data:`ENGINE_INPUTS` (file paths
+relative to the work dir), so no rule or caller branches on the engine name.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+__all__ = [
+    "ENGINE_INPUTS",
+    "OPENFAST_WORK_DIR",
+    "engine_inputs",
+    "engine_settings",
+    "resolved_engine",
+    "run_options",
+    "run_retries",
+]
+
+#: Folder of the OpenFAST case folders of the runs (finished ones are reused).
+OPENFAST_WORK_DIR = "results/runs/openfast"
+
+#: Engine name -> {settings key: file} that the engine needs as rule inputs.
+ENGINE_INPUTS = {
+    "surrogate": {"model": "results/model/surrogate.nc"},
+    "openfast": {},
+}
+
+
+def resolved_engine(config):
+    """The engine every simulation runs on (``engine.name: auto`` resolved once). (str)
+
+    Raises
+    ------
+    fowtwin.errors.EngineError
+        For ``openfast`` when no executable is found.
+    """
+    from fowtwin.engines import resolve_engine
+
+    return resolve_engine(
+        config["engine"]["name"], config["engine"]["openfast"]["executable"]
+    )
+
+
+def engine_inputs(engine):
+    """The files ``engine`` takes as rule inputs, {settings key: path}. (dict)
+
+    Raises
+    ------
+    KeyError
+        For an engine without an :data:`ENGINE_INPUTS` entry.
+    """
+    try:
+        return dict(ENGINE_INPUTS[engine])
+    except KeyError:
+        raise KeyError(
+            f"engine {engine!r} has no entry in ENGINE_INPUTS; known: {sorted(ENGINE_INPUTS)}"
+        ) from None
+
+
+def _openfast_settings(config):
+    return {
+        **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
+        "work_dir": OPENFAST_WORK_DIR,
+        "deck_dir": config["engine"]["deck_dir"],
+        "tmd_mass": config["tmd"]["mass"],
+        "stc_files": config["tmd"].get("stc_files"),
+    }
+
+
+def _surrogate_settings(config):
+    return {"tmd_mass": config["tmd"]["mass"]}
+
+
+#: Engine name -> its settings from the config (see :func:`engine_settings`).
+_SETTINGS = {"surrogate": _surrogate_settings, "openfast": _openfast_settings}
+#: Engine name -> the keyword options of the runs' ``simulate(case, **options)`` today
+#: (the surrogate takes only its model file, a rule input).
+_RUN_OPTIONS = {"surrogate": lambda config: {}, "openfast": _openfast_settings}
+
+
+#: Engine name -> the retries of a failed simulation job (engine.openfast.retries).
+_RETRIES = {
+    "surrogate": lambda config: 0,
+    "openfast": lambda config: int(config["engine"]["openfast"]["retries"]),
+}
+
+
+def run_retries(config: Mapping, engine: str):
+    """Snakemake ``retries:`` of a simulation job on ``engine``. (int)"""
+    return _RETRIES[engine](config)
+
+
+def engine_settings(config: Mapping, engine: str):
+    """Settings of ``get_engine(engine, **settings)``, without the file inputs. (dict)
+
+    surrogate: ``tmd_mass`` (checked against the model file); openfast: the
+    ``engine.openfast`` keys except ``retries``, plus ``work_dir``, ``deck_dir``,
+    ``tmd_mass`` and ``stc_files``.
+    """
+    return _SETTINGS[engine](config)
+
+
+def run_options(config: Mapping, engine: str):
+    """Keyword options of the runs' ``simulate(case, **options)`` (without file inputs). (dict)"""
+    return _RUN_OPTIONS[engine](config)
