@@ -25,6 +25,7 @@ from _timing import median_time
 from fowtwin import detection, ga
 from fowtwin.config import load_config
 from fowtwin.waves import test_train
+from fowtwin.workflow import detection_problem
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -52,15 +53,8 @@ def main():
         )
         print(f"{test}: train synthesis {time.perf_counter() - t0:.2f} s")
         for scheme, sspec in dcfg["schemes"].items():
-            entry = detection.ga_problem(
-                scheme,
-                "unused",
-                genes=sspec["genes"],
-                generations=sspec["generations"],
-                ga_settings=dcfg["ga"],
-                update_interval_s=dcfg["update_interval_s"],
-            )
-            opts = {k: v for k, v in entry["options"].items() if k != "forecast"}
+            entry = detection_problem(cfg, scheme, test)
+            opts = {k: v for k, v in entry.options.items() if k != "forecast"}
             t0 = time.perf_counter()
             obj = detection.DetectionObjective(
                 train,
@@ -72,9 +66,7 @@ def main():
                 min_waves=opts["min_waves"],
             )
             prep = time.perf_counter() - t0
-            problem = ga.Problem.from_mapping(
-                f"bench_{scheme}_{test}", entry["problem"]
-            )
+            problem = ga.Problem.from_mapping(f"bench_{scheme}_{test}", entry.settings)
             x = rng.uniform(problem.low, problem.high, (1, len(problem.genes)))
             one = median_time(lambda: obj(x), args.repeat * 4)  # noqa: B023
             state = ga.initialize(problem, obj)

@@ -127,6 +127,7 @@ lookup:
   weights: {PtfmPitch: 1.0}  # fitness: std of pitch after the ramp
   generations: 15            # GA generations per sea state (one gene)
   ga:
+    mode: batch              # batch needs the surrogate; with OpenFAST set scatter (checked)
     population: 20           # one gene: a small population suffices
     gens_per_step: 15
     seed: 3

@@ -8,9 +8,12 @@ from fowtwin.workflow import inherit_engine
 
 script_logger(snakemake.log[0])
 p, o = snakemake.params, snakemake.output
-best = {s: read_dataset(f) for s, f in zip(p.sea_states, snakemake.input.best, strict=True)}
+best = {
+    s: read_dataset(f) for s, f in zip(p.sea_states, snakemake.input.best, strict=True)
+}
 trains = {
-    s: read_dataset(f) for s, f in zip(p.sea_states, snakemake.input.trains, strict=True)
+    s: read_dataset(f)
+    for s, f in zip(p.sea_states, snakemake.input.trains, strict=True)
 }
 table = build_lookup(best, trains, mass=p.mass)
 prov = inherit_engine(p.provenance, *(b.attrs for b in best.values()))

@@ -4,8 +4,12 @@ the engine case file of that run."""
 from fowtwin.engines import case_to_dataset
 from fowtwin.io import read_dataset, write_dataset
 from fowtwin.logs import script_logger
-from fowtwin.schedule import controller_schedule, ideal_calibration, read_calibration
-from fowtwin.schedule import run_case
+from fowtwin.schedule import (
+    controller_schedule,
+    ideal_calibration,
+    read_calibration,
+    run_case,
+)
 from fowtwin.workflow import inherit_engine
 
 script_logger(snakemake.log[0])

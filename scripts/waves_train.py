@@ -10,7 +10,11 @@ p = snakemake.params
 paths = iter(snakemake.output.trains)  # in the rule's order: block, then duration
 for name, spec in p.sea_states.items():
     trains = sea_state_trains(
-        name, spec, seed=int(snakemake.wildcards.seed), durations=p.durations, **p.synthesis
+        name,
+        spec,
+        seed=int(snakemake.wildcards.seed),
+        durations=p.durations,
+        **p.synthesis,
     )
     for label in p.durations:
         write_dataset(trains[label], next(paths), provenance=p.provenance)

@@ -123,3 +123,36 @@ def test_cli_check_config(repo, tmp_path, capsys, base_config):
     bad.write_text(yaml.safe_dump(base_config))
     assert main(["check-config", str(bad)]) == 2
     assert "waves.dt" in capsys.readouterr().err
+
+
+def test_lookup_batch_mode_with_openfast_is_rejected(base_config):
+    base_config["engine"]["name"] = "openfast"
+    base_config["lookup"]["ga"]["mode"] = "batch"
+    with pytest.raises(ConfigError, match="lookup.ga.mode.*'batch'.*'scatter'"):
+        validate_config(base_config)
+
+
+def test_lookup_scatter_mode_with_openfast_passes_the_mode_check(base_config):
+    from fowtwin.config import _check_lookup_mode
+
+    base_config["engine"]["name"] = "openfast"
+    base_config["lookup"]["ga"]["mode"] = "scatter"
+    assert not list(_check_lookup_mode(base_config))
+    base_config["lookup"]["ga"]["mode"] = "batch"
+    base_config["engine"]["name"] = "surrogate"
+    assert not list(_check_lookup_mode(base_config))
+
+
+def test_config_and_sweeps_import_without_a_circle():
+    # fowtwin.sweeps must not import fowtwin.config (config imports sweeps at the top)
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import sys, fowtwin.sweeps; print('fowtwin.config' in sys.modules)",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert out.stdout.strip() == "False"

@@ -10,6 +10,7 @@ import pytest
 import xarray as xr
 
 from fowtwin import ga
+from fowtwin import workflow as fw
 from fowtwin.config import _check_ga
 
 OPT = np.array([1.234, -2.5, 700.0])
@@ -122,9 +123,9 @@ def test_run_checkpoint_step_chain_is_independent_of_gens_per_step(tmp_path):
     files = {}
     for step in (1, 4, 6):
         problem = {**spec, "gens_per_step": step}
-        chain = ga.chain_generations(6, step)
+        chain = fw.chain_generations(6, step)
         for g in chain:
-            prev = ga.previous_generation(g, step)
+            prev = fw.previous_generation(g, step)
             ga.run_checkpoint_step(
                 problem=problem,
                 name="chain",
@@ -244,32 +245,56 @@ def test_problem_validation(change, match):
         ga.Problem.from_mapping("bad", spec)
 
 
+def _spec(name, settings, mode, inputs):
+    return fw.GAProblemSpec(
+        name=name,
+        settings=settings,
+        mode=mode,
+        evaluator="fowtwin.ga:batch_from_function",
+        inputs=inputs,
+        options={},
+        provenance={},
+    )
+
+
+def test_spec_rejects_unknown_mode():
+    with pytest.raises(ValueError, match="mode 'fan' is not known"):
+        _spec("m", {"generations": 1}, "fan", {})
+
+
+def test_failure_policy_defaults_once():
+    assert ga.failure_policy({}) == ga.FailurePolicy()
+    assert ga.failure_policy({"max_failure_share": None}).max_share == (
+        ga.DEFAULT_MAX_FAILURE_SHARE
+    )
+    p = ga.failure_policy({"failure_penalty": 1e6, "evaluation_retries": 2})
+    assert (p.penalty, p.retries) == (1e6, 2)
+
+
 def test_chain_generations_and_previous():
-    assert ga.chain_generations(40, 10) == [0, 10, 20, 30, 40]
-    assert ga.chain_generations(3, 2) == [0, 2, 3]
-    assert [ga.previous_generation(g, 2) for g in (0, 2, 3)] == [None, 0, 2]
-    problems = {"p": {"problem": {"generations": 3, "gens_per_step": 2}, "inputs": {}}}
-    assert ga.step_inputs(problems, "p", 3) == {"checkpoint": "results/ga/p/gen002.nc"}
-    assert ga.final_checkpoint(problems, "p") == "results/ga/p/gen003.nc"
+    assert fw.chain_generations(40, 10) == [0, 10, 20, 30, 40]
+    assert fw.chain_generations(3, 2) == [0, 2, 3]
+    assert [fw.previous_generation(g, 2) for g in (0, 2, 3)] == [None, 0, 2]
+    problems = {"p": _spec("p", {"generations": 3, "gens_per_step": 2}, "batch", {})}
+    assert fw.step_inputs(problems, "p", 3) == {"checkpoint": "results/ga/p/gen002.nc"}
+    assert fw.final_checkpoint(problems, "p") == "results/ga/p/gen003.nc"
     with pytest.raises(KeyError, match="defined problems: \\['p'\\]"):
-        ga.step_inputs(problems, "q", 0)
+        fw.step_inputs(problems, "q", 0)
     scatter = {
-        "s": {
-            "problem": {"generations": 2, "population": 2},
-            "mode": "scatter",
-            "inputs": {"train": "t.nc"},
-        }
+        "s": _spec(
+            "s", {"generations": 2, "population": 2}, "scatter", {"train": "t.nc"}
+        )
     }
-    assert ga.step_inputs(scatter, "s", 1) == {
+    assert fw.step_inputs(scatter, "s", 1) == {
         "ask": "results/ga/s/gen001_ask.nc",
         "individuals": [
             "results/ga/s/gen001/ind000.nc",
             "results/ga/s/gen001/ind001.nc",
         ],
     }
-    assert ga.ask_inputs(scatter, "s", 0) == {}
-    assert ga.ask_inputs(scatter, "s", 2) == {"checkpoint": "results/ga/s/gen001.nc"}
-    assert ga.individual_inputs(scatter, "s", 1) == {
+    assert fw.ask_inputs(scatter, "s", 0) == {}
+    assert fw.ask_inputs(scatter, "s", 2) == {"checkpoint": "results/ga/s/gen001.nc"}
+    assert fw.individual_inputs(scatter, "s", 1) == {
         "train": "t.nc",
         "ask": "results/ga/s/gen001_ask.nc",
     }

@@ -97,21 +97,17 @@ def test_evaluator_runs_other_engines_case_by_case(train, tmp_path, monkeypatch)
     monkeypatch.setitem(engines.ENGINES, "fake", "fake_engine")
     path = tmp_path / "train.nc"
     write_dataset(train, path)
-    entry = lookup.ga_problem(
-        "SS3",
-        path,
-        tmp_path / "none.nc",
-        ga_settings={"population": 4},
-        generations=2,
-        n_waves=20,
-        ramp_s=60,
-        mass=686000.0,
-        dt=0.1,
-        engine="fake",
-        engine_options={"timeout_s": 5},
-    )
-    assert entry["mode"] == "scatter" and "model" not in entry["inputs"]
-    evaluate = lookup.ga_evaluator(entry["inputs"], **entry["options"])
+    options = {
+        "sea_state": "SS3",
+        "n_waves": 20,
+        "ramp_s": 60.0,
+        "mass": 686000.0,
+        "dt": 0.1,
+        "engine": "fake",
+        "engine_settings": {"timeout_s": 5},
+    }
+    evaluate = lookup.ga_evaluator({"train": path}, **options)
+    assert evaluate.provenance["engine"] == "fake"
     fit = evaluate(np.array([[0.0], [0.5], [1.0]]))
     assert len(seen) == 3 and all(o == {"timeout_s": 5} for _, o in seen)
     assert all(

@@ -15,6 +15,7 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from fowtwin import sweeps
 from fowtwin.errors import ConfigError
 
 __all__ = ["CHECKS", "load_config", "validate_config"]
@@ -290,12 +291,56 @@ CHECKS: list[Callable[[Mapping], object]] = [
 
 
 def _check_sweeps(config):
-    """sweeps: keys exist and every point's config is valid (fowtwin.sweeps)."""
-    from fowtwin.sweeps import config_problems
+    """sweeps: keys exist and every point's config is valid (:mod:`fowtwin.sweeps`).
 
-    yield from config_problems(config)
+    Every sweep (active or not) is checked: its parameter keys
+    (:func:`fowtwin.sweeps.key_problems`); ``zip`` needs equal-length lists and point folders
+    must be distinct (:func:`fowtwin.sweeps.sweep_points`); and each point's config must
+    itself pass the schema and :data:`CHECKS`.
+    """
+    schema = None
+    for name, spec in (config.get("sweeps") or {}).items():
+        base = f"sweeps.{name}"
+        bad = sweeps.key_problems(config, name, spec)
+        yield from bad
+        if bad:
+            continue
+        try:
+            table = sweeps.sweep_points(spec)
+        except ConfigError as err:
+            yield f"config key '{base}.parameters': {err}"
+            continue
+        for values in table.to_dict("records"):
+            if schema is None:  # read once: the schema file is large
+                schema = yaml.safe_load(DEFAULT_SCHEMA.read_text(encoding="utf-8"))
+            point = sweeps.point_config(config, spec, values)
+            messages = _schema_errors(point, schema)
+            if not messages:
+                messages = [m for check in CHECKS for m in check(point)]
+            label = ", ".join(f"{p}={v!r}" for p, v in values.items())
+            for msg in messages:
+                yield (
+                    f"config key '{base}.parameters' (point {label}): the point's "
+                    f"config is invalid: {msg}"
+                )
 
 
+def _check_lookup_mode(config):
+    """lookup.ga.mode: batch needs an engine that evaluates a population in one call."""
+    from fowtwin.workflow.problems import BATCH_ENGINES
+
+    name = config.get("engine", {}).get("name", "surrogate")
+    mode = config.get("lookup", {}).get("ga", {}).get("mode", "batch")
+    if mode == "batch" and name not in (*BATCH_ENGINES, "auto"):
+        yield (
+            f"config key 'lookup.ga.mode': bad value 'batch': engine.name {name!r} runs one "
+            f"case per individual, so the lookup GA cannot evaluate a population in one "
+            f"call; allowed with {name!r}: 'scatter' (one job per individual), or set "
+            f"engine.name to one of {list(BATCH_ENGINES)}"
+        )
+
+
+CHECKS.append(_check_lookup_mode)
 CHECKS.append(_check_sweeps)
 
 

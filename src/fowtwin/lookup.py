@@ -284,7 +284,10 @@ def ga_evaluator(
         from fowtwin.engines import Case, constant_schedule, get_engine
 
         module = get_engine(engine)
-        batch, version = module.simulate_batch, getattr(module, "__version__", "unknown")
+        batch, version = (
+            module.simulate_batch,
+            getattr(module, "__version__", "unknown"),
+        )
         options = dict(engine_settings or {})
 
         def simulate(elev, k, c):

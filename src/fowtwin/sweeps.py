@@ -20,12 +20,10 @@ import itertools
 import logging
 import re
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import xarray as xr
-import yaml
 
 from fowtwin.errors import ConfigError, DatasetError
 from fowtwin.io import read_dataset
@@ -35,7 +33,7 @@ logger = logging.getLogger(__name__)
 __all__ = [
     "STATISTICS",
     "aggregate_points",
-    "config_problems",
+    "key_problems",
     "get_config_value",
     "module_name",
     "point_config",
@@ -216,79 +214,93 @@ def _plain(value):
     return value.item() if isinstance(value, np.generic) else value
 
 
-def config_problems(config, *, schema_path=None):
-    """Cross-field problems of the ``sweeps:`` section (for ``fowtwin.config.CHECKS``).
+def key_problems(config, name, spec):
+    """Problems of one sweep's parameter keys (for the config check in :mod:`fowtwin.config`).
 
-    Every sweep (active or not) is checked: each parameter's ``key`` must be an existing,
-    non-section config key outside ``sweeps``/``study``; ``zip`` needs equal-length lists;
-    point folders must be distinct; and each point's config must itself be valid.
+    Each parameter's ``key`` must be an existing, non-section config key outside
+    ``sweeps``/``study``.
 
     Parameters
     ----------
     config : Mapping
         The config after the schema check (defaults filled in).
-    schema_path : str or path-like, optional
-        Schema the points are validated against (default: the repository's).
+    name : str
+        Sweep name.
+    spec : Mapping
+        The sweep's entry of ``sweeps:``.
 
-    Yields
-    ------
-    str
+    Returns
+    -------
+    list of str
         One message per problem, naming the key, the value and what is allowed.
     """
-    # imported here because fowtwin.config imports this module
-    from fowtwin import config as cfgmod
-
-    schema = None
-
-    for name, spec in (config.get("sweeps") or {}).items():
-        base = f"sweeps.{name}"
-        bad = False
-        for pname, par in spec["parameters"].items():
-            k = f"{base}.parameters.{pname}.key"
-            root = par["key"].split(".")[0]
-            if root in ("sweeps", "study"):
-                yield (
-                    f"config key '{k}': bad value {par['key']!r}: a sweep cannot set "
-                    f"'{root}'; allowed: any other config key"
-                )
-                bad = True
-                continue
-            try:
-                old = get_config_value(config, par["key"])
-            except ConfigError as err:
-                yield f"config key '{k}': bad value {par['key']!r}: {err}"
-                bad = True
-                continue
-            if isinstance(old, Mapping):
-                yield (
-                    f"config key '{k}': bad value {par['key']!r}: names a whole section; "
-                    f"allowed: one of its keys {sorted(old)}"
-                )
-                bad = True
-        if bad:
+    out = []
+    for pname, par in spec["parameters"].items():
+        k = f"sweeps.{name}.parameters.{pname}.key"
+        root = par["key"].split(".")[0]
+        if root in ("sweeps", "study"):
+            out.append(
+                f"config key '{k}': bad value {par['key']!r}: a sweep cannot set "
+                f"'{root}'; allowed: any other config key"
+            )
             continue
         try:
-            table = sweep_points(spec)
+            old = get_config_value(config, par["key"])
         except ConfigError as err:
-            yield f"config key '{base}.parameters': {err}"
+            out.append(f"config key '{k}': bad value {par['key']!r}: {err}")
             continue
-        for values in table.to_dict("records"):
-            label = ", ".join(f"{p}={v!r}" for p, v in values.items())
-            if schema is None:  # read once: the schema file is large
-                schema = yaml.safe_load(
-                    Path(schema_path or cfgmod.DEFAULT_SCHEMA).read_text(
-                        encoding="utf-8"
+        if isinstance(old, Mapping):
+            out.append(
+                f"config key '{k}': bad value {par['key']!r}: names a whole section; "
+                f"allowed: one of its keys {sorted(old)}"
+            )
+    return out
+
+
+def _check_mergeable(paths, datasets, names, variables):
+    """Raise DatasetError unless the points' files can be merged (see aggregate_points)."""
+    first = datasets[0]
+    for name in names:
+        for var in variables:
+            if name in first[var].dims or name == "point":
+                raise DatasetError(
+                    f"sweep parameter name {name!r} clashes with a dimension of "
+                    f"{var!r} in {paths[0]}; rename the parameter"
+                )
+    for path, ds in zip(paths[1:], datasets[1:], strict=True):
+        for var in variables:
+            for dim in first[var].dims:
+                a, b = first[var][dim].values, ds[var][dim].values
+                if a.shape != b.shape or not np.array_equal(a, b):
+                    raise DatasetError(
+                        f"{path}: coordinate {dim!r} of {var!r} differs from the first "
+                        f"point's ({paths[0]}); points can only be merged on equal "
+                        "coordinates"
                     )
-                )
-            point = point_config(config, spec, values)
-            messages = cfgmod._schema_errors(point, schema)
-            if not messages:
-                messages = [m for check in cfgmod.CHECKS for m in check(point)]
-            for msg in messages:
-                yield (
-                    f"config key '{base}.parameters' (point {label}): the point's "
-                    f"config is invalid: {msg}"
-                )
+
+
+def _swept_layout(values, parameters, combine):
+    """Shape, per-point index, dims and parameter coordinates of the swept dimensions."""
+    names = list(parameters)
+
+    def par_coord(name, labels, dim):
+        par = parameters[name]
+        return xr.Variable(
+            dim,
+            np.asarray(labels),
+            {"units": par["units"], "long_name": f"swept config key {par['key']}"},
+        )
+
+    if combine == "zip":
+        coords = {n: par_coord(n, [v[n] for v in values], "point") for n in names}
+        return [len(values)], [(i,) for i in range(len(values))], ("point",), coords
+    labels = {n: list(dict.fromkeys(v[n] for v in values)) for n in names}
+    shape = [len(labels[n]) for n in names]
+    if int(np.prod(shape)) != len(values):
+        raise ValueError("grid sweep: the rows are not the full product of the values")
+    index = [tuple(labels[n].index(v[n]) for n in names) for v in values]
+    coords = {n: par_coord(n, labels[n], n) for n in names}
+    return shape, index, tuple(names), coords
 
 
 def aggregate_points(
@@ -352,51 +364,11 @@ def aggregate_points(
         )
     names = list(parameters)
     datasets = [read_dataset(p, required=variables) for p in paths]
-    first = datasets[0]
-    for name in names:
-        for var in variables:
-            if name in first[var].dims or name == "point":
-                raise DatasetError(
-                    f"sweep parameter name {name!r} clashes with a dimension of "
-                    f"{var!r} in {paths[0]}; rename the parameter"
-                )
-    for path, ds in zip(paths[1:], datasets[1:], strict=True):
-        for var in variables:
-            for dim in first[var].dims:
-                a, b = first[var][dim].values, ds[var][dim].values
-                if a.shape != b.shape or not np.array_equal(a, b):
-                    raise DatasetError(
-                        f"{path}: coordinate {dim!r} of {var!r} differs from the first "
-                        f"point's ({paths[0]}); points can only be merged on equal "
-                        "coordinates"
-                    )
-
-    def par_coord(name, labels, dim):
-        par = parameters[name]
-        return xr.Variable(
-            dim,
-            np.asarray(labels),
-            {"units": par["units"], "long_name": f"swept config key {par['key']}"},
-        )
-
-    if combine == "grid":
-        labels = {n: list(dict.fromkeys(v[n] for v in values)) for n in names}
-        shape = [len(labels[n]) for n in names]
-        if int(np.prod(shape)) != len(values):
-            raise ValueError(
-                "grid sweep: the rows are not the full product of the values"
-            )
-        index = [tuple(labels[n].index(v[n]) for n in names) for v in values]
-        swept_dims = tuple(names)
-        coords = {n: par_coord(n, labels[n], n) for n in names}
-    else:
-        shape = [len(values)]
-        index = [(i,) for i in range(len(values))]
-        swept_dims = ("point",)
-        coords = {n: par_coord(n, [v[n] for v in values], "point") for n in names}
+    _check_mergeable(paths, datasets, names, variables)
+    shape, index, swept_dims, coords = _swept_layout(values, parameters, combine)
     out = xr.Dataset(coords=coords)
     for var in variables:
-        ref = first[var]
+        ref = datasets[0][var]
         data = np.empty(shape + list(ref.shape), dtype=ref.dtype)
         for idx, ds in zip(index, datasets, strict=True):
             data[idx] = ds[var].values

@@ -3,6 +3,7 @@
 # the `archive` target bundles the outputs of `rule all` with the resolved config, a
 # provenance file and a SHA-256 manifest (fowtwin.archive; check with `fowtwin verify`).
 
+
 report: "../report/workflow.rst"
 
 

@@ -7,7 +7,6 @@
 # Points have an empty `sweeps:` section, so this file declares nothing inside a point.
 from snakemake.utils import Paramspace
 
-
 SWEEPS = {}
 for _sweep, _spec in config["sweeps"].items():
     if not _spec["active"]:

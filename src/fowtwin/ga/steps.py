@@ -29,10 +29,21 @@ import numpy as np
 import xarray as xr
 
 from fowtwin.errors import EngineError
-from fowtwin.ga.algorithm import _evaluate, advance, ask, initial_pending, initialize
-from fowtwin.ga.algorithm import pending_genes, tell
-from fowtwin.ga.checkpoint import best_dataset, load_checkpoint, save_checkpoint
-from fowtwin.ga.checkpoint import state_from_dataset
+from fowtwin.ga.algorithm import (
+    _evaluate,
+    advance,
+    ask,
+    initial_pending,
+    initialize,
+    pending_genes,
+    tell,
+)
+from fowtwin.ga.checkpoint import (
+    best_dataset,
+    load_checkpoint,
+    save_checkpoint,
+    state_from_dataset,
+)
 from fowtwin.ga.problem import DEFAULT_MAX_FAILURE_SHARE, Problem
 from fowtwin.io import read_dataset, write_dataset
 
@@ -59,7 +70,9 @@ def _engine_attrs(attrs):
 
 
 def _problem(problem, name):
-    return problem if isinstance(problem, Problem) else Problem.from_mapping(name, problem)
+    return (
+        problem if isinstance(problem, Problem) else Problem.from_mapping(name, problem)
+    )
 
 
 def _factory_evaluator(evaluator, inputs, options):
@@ -101,7 +114,6 @@ def resolve_evaluator(spec):
         raise ValueError(
             f"evaluator {spec!r}: {module_name} has no {func_name!r}; it has {public}"
         ) from None
-
 
 
 def run_checkpoint_step(
@@ -153,7 +165,6 @@ def run_checkpoint_step(
     return state
 
 
-
 def run_ask_step(
     *, problem, name, generation, output, checkpoint=None, provenance=None
 ):
@@ -189,7 +200,6 @@ def run_ask_step(
     return state
 
 
-
 def _evaluate_with_retries(state, evaluate, index, *, retries, penalty):
     """Objective of child ``index``, failed flag and failure reason after up to ``retries``
     further attempts (see :func:`run_individual_step`)."""
@@ -212,7 +222,6 @@ def _evaluate_with_retries(state, evaluate, index, *, retries, penalty):
                 raise
             reason = str(err)
     return float(penalty), 1, reason
-
 
 
 def run_individual_step(
@@ -296,9 +305,13 @@ def run_individual_step(
     return value
 
 
-
 def run_tell_step(
-    *, ask_path, individuals, output, provenance=None, max_failure_share=DEFAULT_MAX_FAILURE_SHARE
+    *,
+    ask_path,
+    individuals,
+    output,
+    provenance=None,
+    max_failure_share=DEFAULT_MAX_FAILURE_SHARE,
 ):
     """Scatter step 3: gather the children's objectives and write the next checkpoint.
 
@@ -366,7 +379,6 @@ def run_tell_step(
     state = tell(state, np.array(values))
     save_checkpoint(state, output, provenance={**(provenance or {}), **attrs})
     return state
-
 
 
 def write_best(checkpoint, output, *, provenance=None):

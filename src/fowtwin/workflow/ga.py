@@ -131,6 +131,7 @@ def checkpoint_path(problem, generation, *, root="results/ga"):
     """Path of a checkpoint: ``{root}/{problem}/gen{generation:03d}.nc``. (str)"""
     return f"{root}/{problem}/gen{int(generation):03d}.nc"
 
+
 def step_inputs(problems, name, generation, *, root="results/ga"):
     """Inputs of the workflow step that writes checkpoint ``generation`` of ``name``.
 
@@ -202,6 +203,7 @@ def ask_path(problem, generation, *, root="results/ga"):
 def individual_path(problem, generation, index, *, root="results/ga"):
     """One child's objective: ``{root}/{problem}/gen{g:03d}/ind{i:03d}.nc``. (str)"""
     return f"{root}/{problem}/gen{int(generation):03d}/ind{int(index):03d}.nc"
+
 
 def final_checkpoint(problems, name, *, root="results/ga"):
     """Path of the last checkpoint of a problem (input of ``best.nc``). (str)"""

@@ -1,0 +1,115 @@
+"""fowtwin.workflow: GA problem specs, engine inputs, wildcard constraints, narrow provenance."""
+
+import copy
+
+import pytest
+
+from fowtwin import workflow as fw
+from fowtwin.config import validate_config
+from fowtwin.errors import ConfigError
+
+
+@pytest.fixture
+def config(base_config):
+    return validate_config(base_config)
+
+
+def test_ga_problems_build_detection_and_lookup_specs(config):
+    specs = fw.ga_problems(config, engine="surrogate")
+    names = {f"detection_{s}_{t}" for s in ("cssc", "fssc") for t in config["tests"]}
+    names |= {f"lookup_{ss}" for ss in config["sea_states"]}
+    assert set(specs) == names
+    assert all(isinstance(s, fw.GAProblemSpec) for s in specs.values())
+    lk = specs["lookup_SS1"]
+    assert lk.mode == "batch" and lk.evaluator == "fowtwin.lookup:ga_evaluator"
+    assert lk.inputs == {
+        "train": "results/waves/trains/SS1_seed1_1h.nc",
+        "model": "results/model/surrogate.nc",
+    }
+    assert lk.options["engine"] == "surrogate"
+    assert lk.options["engine_settings"] == {"tmd_mass": config["tmd"]["mass"]}
+    det = specs["detection_fssc_gradual"]
+    assert det.inputs == {"train": "results/waves/test_gradual.nc"}
+    assert (
+        det.options["future_max_s"]
+        == config["detection"]["schemes"]["fssc"]["genes"]["P3"][1]
+    )
+    with pytest.raises(dataclasses_frozen_error()):
+        lk.mode = "scatter"
+
+
+def dataclasses_frozen_error():
+    import dataclasses
+
+    return dataclasses.FrozenInstanceError
+
+
+def test_lookup_on_openfast_takes_the_configured_mode_and_no_model(config):
+    config["lookup"]["ga"]["mode"] = "scatter"
+    spec = fw.lookup_problem(config, "SS2", engine="openfast")
+    assert spec.mode == "scatter" and set(spec.inputs) == {"train"}
+    assert spec.options["engine_settings"]["work_dir"] == fw.OPENFAST_WORK_DIR
+    assert "retries" not in spec.options["engine_settings"]
+
+
+def test_lookup_batch_on_a_resolved_openfast_is_an_error(config):
+    # engine.name: auto resolving to OpenFAST must not silently switch to scatter
+    config["engine"]["name"] = "auto"
+    with pytest.raises(
+        ConfigError, match="lookup.ga.mode.*set lookup.ga.mode: scatter"
+    ):
+        fw.lookup_problem(config, "SS2", engine="openfast")
+
+
+def test_engine_inputs_table():
+    assert fw.engine_inputs("surrogate") == {"model": "results/model/surrogate.nc"}
+    assert fw.engine_inputs("openfast") == {}
+    with pytest.raises(KeyError, match="ENGINE_INPUTS"):
+        fw.engine_inputs("nope")
+
+
+def test_wildcard_constraints_come_from_the_config_lists(config):
+    wc = fw.wildcard_constraints(config, ["lookup_SS1", "detection_cssc_storm"])
+    assert wc["controller"] == "|".join(config["schedule"]["controllers"])
+    assert wc["scheme"] == "cssc|fssc|pssc"
+    assert wc["problem"] == "detection_cssc_storm|lookup_SS1"
+    assert fw.wildcard_constraints(config)["problem"] == "(?!)"
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [
+        ("engine.openfast.timeout_s", 1.0),
+        ("waves.seeds", [1, 2, 3, 4, 5, 6]),
+        ("postpro.segment_s", 123.0),
+    ],
+)
+def test_ga_provenance_ignores_keys_the_problems_do_not_use(config, key, value):
+    before = fw.ga_problems(config, engine="surrogate")
+    changed = copy.deepcopy(config)
+    *head, last = key.split(".")
+    node = changed
+    for k in head:
+        node = node[k]
+    node[last] = value
+    after = fw.ga_problems(changed, engine="surrogate")
+    for name, spec in before.items():
+        assert after[name] == spec, name
+
+
+def test_provenance_records_exactly_the_named_keys(config):
+    import yaml
+
+    attrs = fw.provenance(config, ["tmd.mass", "lookup.seed"], values={"engine": "x"})
+    assert yaml.safe_load(attrs["config_yaml"]) == {
+        "tmd.mass": config["tmd"]["mass"],
+        "lookup.seed": config["lookup"]["seed"],
+        "engine": "x",
+    }
+
+
+def test_inherit_engine_takes_the_first_engine_attrs():
+    out = fw.inherit_engine(
+        {"a": 1}, {}, {"engine": "surrogate", "engine_version": "v1"}, {"engine": "y"}
+    )
+    assert out == {"a": 1, "engine": "surrogate", "engine_version": "v1"}
