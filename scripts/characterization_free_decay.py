@@ -3,6 +3,7 @@
 from fowtwin.characterization import free_decay_dataset
 from fowtwin.io import write_dataset
 from fowtwin.logs import script_logger
+from fowtwin.workflow import surrogate_engine_attrs
 
 script_logger(snakemake.log[0])
 p = snakemake.params.free_decay
@@ -13,4 +14,8 @@ ds = free_decay_dataset(
     duration=p["duration_s"],
     dt=p["dt"],
 )
-write_dataset(ds, snakemake.output.decay, provenance=snakemake.params.provenance)
+prov = {
+    **snakemake.params.provenance,
+    **surrogate_engine_attrs(snakemake.input.model),
+}
+write_dataset(ds, snakemake.output.decay, provenance=prov)

@@ -3,6 +3,7 @@
 from fowtwin.characterization import calibration_table, tmd_system_identification
 from fowtwin.io import write_dataset, write_table
 from fowtwin.logs import script_logger
+from fowtwin.workflow import surrogate_engine_attrs
 
 script_logger(snakemake.log[0])
 p = dict(snakemake.params.sid)
@@ -13,5 +14,10 @@ p.update(
     force_rms=p.pop("force_rms_N"),
 )
 sid = tmd_system_identification(snakemake.input.model, **p)
-write_dataset(sid, snakemake.output.sid, provenance=snakemake.params.provenance)
-write_table(calibration_table(sid), snakemake.output.csv, md_path=snakemake.output.md)
+o = snakemake.output
+prov = {
+    **snakemake.params.provenance,
+    **surrogate_engine_attrs(snakemake.input.model),
+}
+write_dataset(sid, o.sid, provenance=prov)
+write_table(calibration_table(sid), o.csv, md_path=o.md, provenance=prov)

@@ -18,5 +18,5 @@ trains = {
 table = build_lookup(best, trains, mass=p.mass)
 prov = inherit_engine(p.provenance, *(b.attrs for b in best.values()))
 write_dataset(table, o.lookup, provenance=prov)
-write_table(table.to_dataframe().reset_index(), o.zeta)
+write_table(table.to_dataframe().reset_index(), o.zeta, provenance=prov)
 save_figure(fig08_wave_region(trains, n_waves=p.n_waves, ramp_s=p.ramp_s), o.figure)

@@ -5,6 +5,7 @@ from fowtwin import plots_postpro as fp
 from fowtwin.io import read_dataset, write_dataset, write_table
 from fowtwin.logs import script_logger
 from fowtwin.postpro import steepness_dataset, weighted_table
+from fowtwin.workflow import provenance_of
 
 script_logger(snakemake.log[0])
 i, o, p = snakemake.input, snakemake.output, snakemake.params
@@ -12,7 +13,14 @@ resp, test = read_dataset(i.responses), read_dataset(i.test)
 write_dataset(
     steepness_dataset(test, window=p.window), o.steepness, provenance=p.provenance
 )
-write_table(weighted_table(resp), o.csv, md_path=o.md, float_format="%.3f")
+table = weighted_table(resp)  # the responses' provenance is the table's
+write_table(
+    table,
+    o.csv,
+    md_path=o.md,
+    float_format="%.3f",
+    provenance=provenance_of(resp.attrs),
+)
 fp.save_figure(fp.fig14_split_response(read_dataset(i.fixed), test), o.fig14)
 fp.save_figure(fp.fig15_rao(resp), o.fig15)
 fp.save_figure(fp.fig16_ratio_vs_fixed(resp), o.fig16)

@@ -322,6 +322,7 @@ def test_config_rejects_openfast_without_executable(base_config, tmp_path, monke
         "name": "openfast",
         "openfast": {"executable": str(_fake(tmp_path))},
     }
+    base_config["lookup"]["ga"]["mode"] = "scatter"  # batch needs the surrogate
     cfg = validate_config(base_config)
     assert cfg["engine"]["openfast"]["timeout_s"] > 0
     base_config["engine"] = {"name": "auto"}
@@ -343,7 +344,10 @@ def test_simulate_case_rule_runs_a_case_file(tmp_path):
     case = _case(scheduled=True)
     write_dataset(case_to_dataset(case), wd / "results" / "cases" / "demo.nc")
     extra = tmp_path / "openfast.yaml"
-    extra.write_text(f"engine:\n  name: openfast\n  openfast:\n    executable: {exe}\n")
+    extra.write_text(
+        f"engine:\n  name: openfast\n  openfast:\n    executable: {exe}\n"
+        "lookup:\n  ga:\n    mode: scatter\n"
+    )
     run_snakemake(
         wd,
         "--configfile",

@@ -113,3 +113,24 @@ def test_inherit_engine_takes_the_first_engine_attrs():
         {"a": 1}, {}, {"engine": "surrogate", "engine_version": "v1"}, {"engine": "y"}
     )
     assert out == {"a": 1, "engine": "surrogate", "engine_version": "v1"}
+
+
+def test_table_provenance_sidecar_keeps_the_csv_columns(tmp_path):
+    import pandas as pd
+
+    from fowtwin.io import table_provenance_path, write_table
+
+    df = pd.DataFrame({"a": [1.0, 2.0], "b": ["x", "y"]})
+    prov = {"engine": "surrogate", "engine_version": "0.1.0+model.abc", "k": 1}
+    write_table(df, tmp_path / "t.csv", md_path=tmp_path / "t.md", provenance=prov)
+    assert (tmp_path / "t.csv").read_text() == "a,b\n1,x\n2,y\n"
+    side = table_provenance_path(tmp_path / "t.csv")
+    assert side.name == "t.provenance.yaml"
+    import yaml
+
+    assert yaml.safe_load(side.read_text()) == prov
+    assert (
+        (tmp_path / "t.md")
+        .read_text()
+        .endswith("\nEngine: surrogate (0.1.0+model.abc).\n")
+    )

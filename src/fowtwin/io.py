@@ -42,6 +42,7 @@ __all__ = [
     "provenance",
     "read_dataset",
     "read_stack",
+    "table_provenance_path",
     "variable_attrs",
     "write_dataset",
     "write_table",
@@ -325,8 +326,18 @@ def read_stack(paths, *, variable, dims):
     return xr.DataArray(data, dims=(*dims, *first.dims), coords=coords, name=variable)
 
 
-def write_table(df, csv_path, *, md_path=None, float_format="%.4g"):
+def table_provenance_path(csv_path):
+    """The provenance sidecar of a table: ``x.csv`` -> ``x.provenance.yaml``. (pathlib.Path)"""
+    return Path(csv_path).with_suffix(".provenance.yaml")
+
+
+def write_table(df, csv_path, *, md_path=None, float_format="%.4g", provenance=None):
     """Write a pandas table as CSV (and optionally Markdown) atomically.
+
+    The CSV holds the table's columns only. With ``provenance``, its attributes (e.g. from
+    :func:`provenance`, with the ``engine`` and ``engine_version`` that produced the data)
+    go to the sidecar :func:`table_provenance_path` as YAML, and the Markdown table gets a
+    last line naming the engine.
 
     Parameters
     ----------
@@ -338,6 +349,8 @@ def write_table(df, csv_path, *, md_path=None, float_format="%.4g"):
         Markdown output (pipe table).
     float_format : str
         printf-style format of floats in both files.
+    provenance : Mapping, optional
+        Provenance attributes of the table.
 
     Returns
     -------
@@ -345,6 +358,12 @@ def write_table(df, csv_path, *, md_path=None, float_format="%.4g"):
     """
     with atomic_path(csv_path) as tmp:
         df.to_csv(tmp, index=False, float_format=float_format)
+    if provenance is not None:
+        with atomic_path(table_provenance_path(csv_path)) as tmp:
+            tmp.write_text(
+                yaml.safe_dump(plain(dict(provenance)), sort_keys=True),
+                encoding="utf-8",
+            )
     if md_path is not None:
         cols = [str(c) for c in df.columns]
         lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
@@ -356,5 +375,8 @@ def write_table(df, csv_path, *, md_path=None, float_format="%.4g"):
                 for v in row
             ]
             lines.append("| " + " | ".join(cells) + " |")
+        if provenance is not None and "engine" in provenance:
+            version = provenance.get("engine_version", "unknown")
+            lines += ["", f"Engine: {provenance['engine']} ({version})."]
         with atomic_path(md_path) as tmp:
             tmp.write_text("\n".join(lines) + "\n", encoding="utf-8")

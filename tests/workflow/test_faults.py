@@ -57,6 +57,7 @@ def openfast_config(path, exe, timeout_s=4.0):
         "engine:\n  name: openfast\n  openfast:\n"
         f"    executable: {json.dumps(str(exe))}\n"
         f"    timeout_s: {timeout_s}\n    retries: 0\n"
+        "lookup:\n  ga:\n    mode: scatter\n"  # batch needs the surrogate (config check)
     )
     return path
 

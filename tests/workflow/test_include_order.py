@@ -21,7 +21,7 @@ def _stage_includes(text):
 def _reordered_copy(tmp_path, order):
     """A copy of the repository's Snakefile with the stage files included in ``order``."""
     root = tmp_path / "repo"
-    root.mkdir()
+    root.mkdir(parents=True)
     for name in ("config", "workflow", "scripts"):
         (root / name).symlink_to(REPO / name)
     text = (REPO / "Snakefile").read_text(encoding="utf-8")

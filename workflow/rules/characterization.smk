@@ -19,8 +19,11 @@ rule characterization_static:
             category="Characterization",
         ),
         md="results/tables/table6_static.md",
+        provenance="results/tables/table6_static.provenance.yaml",
     log:
         "logs/characterization/characterization_static.log",
+    params:
+        provenance=prov(engine="surrogate"),
     script:
         "../../scripts/characterization_static.py"
 
@@ -67,6 +70,7 @@ rule characterization_tmd_sid:
             category="Characterization",
         ),
         md="results/tables/table5_tmd_calibration.md",
+        provenance="results/tables/table5_tmd_calibration.provenance.yaml",
     log:
         "logs/characterization/characterization_tmd_sid.log",
     params:

@@ -19,6 +19,7 @@ rule lookup_table:
             caption="../report/table4.rst",
             category="Lookup and schedules",
         ),
+        provenance="results/lookup/zeta.provenance.yaml",
         figure=report(
             "results/figures/fig08_wave_region.png",
             caption="../report/fig08.rst",

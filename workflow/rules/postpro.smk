@@ -19,6 +19,7 @@ rule postpro_responses:
             category="Post-processing",
         ),
         md="results/tables/table7_weighted_{test}.md",
+        provenance="results/tables/table7_weighted_{test}.provenance.yaml",
     log:
         "logs/postpro/postpro_responses/{test}.log",
     params:
@@ -58,6 +59,7 @@ rule postpro_outputs:
             category="Post-processing",
         ),
         md="results/tables/table7_weighted.md",
+        provenance="results/tables/table7_weighted.provenance.yaml",
         fig14=report(
             "results/figures/fig14_split_response.png",
             caption="../report/fig14.rst",

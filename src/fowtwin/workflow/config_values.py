@@ -20,6 +20,7 @@ __all__ = [
     "fig_test",
     "ga_schemes",
     "inherit_engine",
+    "provenance_of",
     "provenance",
     "reference_trains",
     "synthesis",
@@ -148,6 +149,21 @@ def provenance(config, keys: Iterable[str], *, values: Mapping | None = None):
 
 #: Attributes naming the simulation engine behind a dataset (set by the engines).
 ENGINE_ATTRS = ("engine", "engine_version")
+
+
+#: Attributes :func:`provenance` writes, plus the engine's.
+PROVENANCE_ATTRS = (
+    "fowtwin_version",
+    "config_section",
+    "config_sha256",
+    "config_yaml",
+    *ENGINE_ATTRS,
+)
+
+
+def provenance_of(attrs):
+    """The provenance attributes (:data:`PROVENANCE_ATTRS`) of a dataset's attrs. (dict)"""
+    return {k: attrs[k] for k in PROVENANCE_ATTRS if k in attrs}
 
 
 def inherit_engine(provenance_attrs, *sources):

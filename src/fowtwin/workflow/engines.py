@@ -19,6 +19,7 @@ __all__ = [
     "resolved_engine",
     "run_options",
     "run_retries",
+    "surrogate_engine_attrs",
 ]
 
 #: Folder of the OpenFAST case folders of the runs (finished ones are reused).
@@ -44,6 +45,23 @@ def resolved_engine(config):
     return resolve_engine(
         config["engine"]["name"], config["engine"]["openfast"]["executable"]
     )
+
+
+def surrogate_engine_attrs(model):
+    """``engine`` and ``engine_version`` of outputs computed on the surrogate model directly.
+
+    Parameters
+    ----------
+    model : path-like
+        ``results/model/surrogate.nc``.
+
+    Returns
+    -------
+    dict
+    """
+    from fowtwin.engines.surrogate import load_model
+
+    return {"engine": "surrogate", "engine_version": load_model(model).version}
 
 
 def engine_inputs(engine):
