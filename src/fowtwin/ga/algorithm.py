@@ -194,6 +194,17 @@ def _record(state, nevals):
     )
 
 
+#: Fields of every logbook record (one per generation).
+LOGBOOK_HEADER = ("gen", "nevals", "min", "mean", "max", "std", "best")
+
+
+def new_logbook():
+    """An empty DEAP logbook with :data:`LOGBOOK_HEADER`. (deap.tools.Logbook)"""
+    logbook = tools.Logbook()
+    logbook.header = list(LOGBOOK_HEADER)
+    return logbook
+
+
 def initial_pending(problem):
     """The initial population, drawn but not evaluated (a pending state at generation -1).
 
@@ -212,8 +223,7 @@ def initial_pending(problem):
     genes = rng.uniform(
         problem.low, problem.high, (problem.population, len(problem.genes))
     )
-    logbook = tools.Logbook()
-    logbook.header = ["gen", "nevals", "min", "mean", "max", "std", "best"]
+    logbook = new_logbook()
     nan = np.full(problem.population, np.nan)
     return GAState(
         problem=problem,

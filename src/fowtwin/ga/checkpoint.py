@@ -17,13 +17,13 @@ import json
 
 import numpy as np
 import xarray as xr
-from deap import tools
 
-from fowtwin.ga.algorithm import GAState
+from fowtwin.ga.algorithm import GAState, new_logbook
 from fowtwin.ga.problem import Gene, Operators, Problem
 from fowtwin.io import read_dataset, write_dataset
 
 __all__ = [
+    "CHECKPOINT_VARIABLES",
     "best_dataset",
     "load_checkpoint",
     "save_checkpoint",
@@ -32,6 +32,8 @@ __all__ = [
 ]
 
 _MT_WORDS = 625  # Mersenne Twister: 624 state words + position
+#: Variables every checkpoint holds (checked on reading).
+CHECKPOINT_VARIABLES = ("ga_population", "ga_fitness", "ga_random_state")
 
 
 def state_to_dataset(state):
@@ -138,8 +140,7 @@ def state_from_dataset(ds, problem=None):
         words,
         None if np.isnan(gauss) else gauss,
     )
-    logbook = tools.Logbook()
-    logbook.header = ["gen", "nevals", "min", "mean", "max", "std", "best"]
+    logbook = new_logbook()
     for i, g in enumerate(ds["generation"].values):
         logbook.record(
             gen=int(g),
@@ -198,7 +199,7 @@ def load_checkpoint(path, problem=None):
     -------
     GAState
     """
-    ds = read_dataset(path, required=["ga_population", "ga_fitness", "ga_random_state"])
+    ds = read_dataset(path, required=CHECKPOINT_VARIABLES)
     return state_from_dataset(ds, problem)
 
 

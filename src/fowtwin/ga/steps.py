@@ -39,6 +39,7 @@ from fowtwin.ga.algorithm import (
     tell,
 )
 from fowtwin.ga.checkpoint import (
+    CHECKPOINT_VARIABLES,
     best_dataset,
     load_checkpoint,
     save_checkpoint,
@@ -399,9 +400,7 @@ def write_best(checkpoint, output, *, provenance=None):
     ValueError
         If the checkpoint is pending or has not reached the problem's last generation.
     """
-    ds = read_dataset(
-        checkpoint, required=["ga_population", "ga_fitness", "ga_random_state"]
-    )
+    ds = read_dataset(checkpoint, required=CHECKPOINT_VARIABLES)
     state = state_from_dataset(ds)
     if state.pending or state.generation != state.problem.generations:
         raise ValueError(
