@@ -4,12 +4,12 @@
 
 
 localrules:
-    characterization_static,
-    characterization_figures,
     characterization,
 
 
-rule characterization_static:
+# The static position (Table 6), the mooring offset test (fig 12 data) and the free decays
+# (fig 13 data) with figs 12 and 13, in one job: short computations on the model.
+rule characterization_tests:
     input:
         model="results/model/surrogate.nc",
     output:
@@ -20,43 +20,31 @@ rule characterization_static:
         ),
         md="results/tables/table6_static.md",
         provenance="results/tables/table6_static.provenance.yaml",
-    log:
-        "logs/characterization/characterization_static.log",
-    params:
-        provenance=prov(engine="surrogate"),
-    script:
-        "../../scripts/characterization_static.py"
-
-
-rule characterization_offset:
-    input:
-        model="results/model/surrogate.nc",
-    output:
         offset="results/characterization/offset.nc",
+        decay="results/characterization/free_decay.nc",
+        fig12=report(
+            "results/figures/fig12_mooring_offset.png",
+            caption="../report/fig12.rst",
+            category="Characterization",
+        ),
+        fig13=report(
+            "results/figures/fig13_free_decay.png",
+            caption="../report/fig13.rst",
+            category="Characterization",
+        ),
     log:
-        "logs/characterization/characterization_offset.log",
+        "logs/characterization/characterization_tests.log",
     params:
         offset=config["characterization"]["offset"],
+        free_decay=config["characterization"]["free_decay"],
         deck_dir=config["engine"]["deck_dir"],
-        provenance=prov(
+        static_provenance=prov(engine="surrogate"),
+        offset_provenance=prov(
             "characterization.offset", "engine.deck_dir", engine="surrogate"
         ),
+        decay_provenance=prov("characterization.free_decay", engine="surrogate"),
     script:
-        "../../scripts/characterization_offset.py"
-
-
-rule characterization_free_decay:
-    input:
-        model="results/model/surrogate.nc",
-    output:
-        decay="results/characterization/free_decay.nc",
-    log:
-        "logs/characterization/characterization_free_decay.log",
-    params:
-        free_decay=config["characterization"]["free_decay"],
-        provenance=prov("characterization.free_decay", engine="surrogate"),
-    script:
-        "../../scripts/characterization_free_decay.py"
+        "../../scripts/characterization_tests.py"
 
 
 rule characterization_tmd_sid:
@@ -80,32 +68,8 @@ rule characterization_tmd_sid:
         "../../scripts/characterization_tmd_sid.py"
 
 
-rule characterization_figures:
-    input:
-        offset="results/characterization/offset.nc",
-        decay="results/characterization/free_decay.nc",
-    output:
-        fig12=report(
-            "results/figures/fig12_mooring_offset.png",
-            caption="../report/fig12.rst",
-            category="Characterization",
-        ),
-        fig13=report(
-            "results/figures/fig13_free_decay.png",
-            caption="../report/fig13.rst",
-            category="Characterization",
-        ),
-    log:
-        "logs/characterization/characterization_figures.log",
-    script:
-        "../../scripts/characterization_figures.py"
-
-
 rule characterization:
     input:
         "results/model/surrogate.nc",
-        rules.characterization_static.output,
-        rules.characterization_offset.output,
-        rules.characterization_free_decay.output,
+        rules.characterization_tests.output,
         rules.characterization_tmd_sid.output,
-        rules.characterization_figures.output,
