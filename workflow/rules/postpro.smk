@@ -97,5 +97,9 @@ rule postpro_outputs:
 rule postpro:
     input:
         expand("results/postpro/responses_{test}.nc", test=TESTS),
-        expand("results/tables/table7_weighted_{test}.csv", test=TESTS),
+        expand(
+            "results/tables/table7_weighted_{test}.{ext}",
+            test=TESTS,
+            ext=["csv", "md", "provenance.yaml"],
+        ),
         rules.postpro_outputs.output,
