@@ -7,9 +7,15 @@ from fowtwin.characterization import (
 )
 from fowtwin.io import write_dataset, write_table
 from fowtwin.logs import script_logger
+from fowtwin.workflow import surrogate_engine_attrs
 
 script_logger(snakemake.log[0])
 settings = SIDSettings.from_config(snakemake.params.sid)
 sid = tmd_system_identification(snakemake.input.model, settings)
-write_dataset(sid, snakemake.output.sid, provenance=snakemake.params.provenance)
-write_table(calibration_table(sid), snakemake.output.csv, md_path=snakemake.output.md)
+o = snakemake.output
+prov = {
+    **snakemake.params.provenance,
+    **surrogate_engine_attrs(snakemake.input.model),
+}
+write_dataset(sid, o.sid, provenance=prov)
+write_table(calibration_table(sid), o.csv, md_path=o.md, provenance=prov)

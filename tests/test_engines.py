@@ -110,19 +110,16 @@ def test_surrogate_simplified_is_the_simplified_decks_dof_set():
         )
 
 
-def test_openfast_settings_take_the_workflow_run_options(tmp_path):
-    """RUN_OPTIONS of workflow/rules/common.smk: engine.openfast minus retries, plus
-    work_dir, deck_dir, tmd_mass and stc_files, become one OpenFASTSettings."""
+def test_openfast_settings_take_the_workflow_run_settings(tmp_path):
+    """RUN_SETTINGS of workflow/rules/common.smk (fowtwin.workflow.engine_settings):
+    engine.openfast minus retries, plus work_dir, deck_dir, tmd_mass and stc_files, become
+    one OpenFASTSettings."""
+    from fowtwin.workflow import engine_settings
+
     config = yaml.safe_load(
         (Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text()
     )
-    options = {k: v for k, v in config["engine"]["openfast"].items() if k != "retries"}
-    options.update(
-        work_dir=str(tmp_path),
-        deck_dir=config["engine"]["deck_dir"],
-        tmd_mass=config["tmd"]["mass"],
-        stc_files=config["tmd"]["stc_files"],
-    )
+    options = {**engine_settings(config, "openfast"), "work_dir": str(tmp_path)}
     settings = of.OpenFASTSettings.from_config(**options)
     assert settings.deck.tmd_mass == MASS and settings.work_dir == str(tmp_path)
     assert settings.deck.dt_full == options["full"]["dt"]

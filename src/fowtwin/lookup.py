@@ -264,6 +264,8 @@ def ga_evaluator(
     Returns
     -------
     PitchObjective
+        With ``provenance``: the ``engine`` and its ``engine_version`` (recorded in the GA
+        files).
     """
     from fowtwin.engines import get_engine
     from fowtwin.io import read_dataset
@@ -282,7 +284,7 @@ def ga_evaluator(
             elev, k, c, dt=dt, fidelity=fidelity, channels=channels
         )
 
-    return PitchObjective(
+    objective = PitchObjective(
         elevation,
         analysis_start=region["analysis_start"] - region["start"],
         te=te,
@@ -290,68 +292,8 @@ def ga_evaluator(
         simulate=simulate,
         weights=weights,
     )
-
-
-def ga_problem(
-    sea_state,
-    train_path,
-    model_path,
-    *,
-    ga_settings,
-    generations,
-    n_waves,
-    ramp_s,
-    mass,
-    dt,
-    fidelity="simplified",
-    weights=None,
-    zeta_bounds=(0.0, 1.0),
-    engine="surrogate",
-    engine_settings=None,
-):
-    """A GA problem entry (for the workflow's ``GA_PROBLEMS``) finding ζ of one block.
-
-    With an engine other than the surrogate the GA runs in scatter mode (one workflow job per
-    individual, so a cluster runs a whole population at once) whatever ``ga_settings["mode"]``
-    says, and the surrogate's model file is not an input.
-
-    Returns
-    -------
-    dict
-        ``problem``, ``mode``, ``failure``, ``evaluator`` (``"fowtwin.lookup:ga_evaluator"``),
-        ``inputs`` and ``options``, as :func:`fowtwin.detection.ga_problem`.
-    """
-    from fowtwin.ga import failure_settings, problem_settings
-
-    genes = {
-        "zeta": {
-            "low": float(zeta_bounds[0]),
-            "high": float(zeta_bounds[1]),
-            "units": "1",
-        }
-    }
-    surrogate = engine == "surrogate"
-    inputs = {"train": str(train_path)}
-    if surrogate:
-        inputs["model"] = str(model_path)
-    return {
-        "problem": problem_settings(genes, ga_settings, generations=generations),
-        "mode": dict(ga_settings).get("mode", "batch") if surrogate else "scatter",
-        "failure": failure_settings(ga_settings),
-        "evaluator": "fowtwin.lookup:ga_evaluator",
-        "inputs": inputs,
-        "options": {
-            "sea_state": sea_state,
-            "n_waves": int(n_waves),
-            "ramp_s": float(ramp_s),
-            "mass": float(mass),
-            "dt": float(dt),
-            "fidelity": fidelity,
-            "weights": dict(weights) if weights else None,
-            "engine": engine,
-            "engine_settings": dict(engine_settings or {}),
-        },
-    }
+    objective.provenance = {"engine": sim.name, "engine_version": str(sim.version)}
+    return objective
 
 
 def region_dataset(train, region, *, sea_state):
