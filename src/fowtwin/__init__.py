@@ -4,11 +4,8 @@ The package holds all physics, statistics, optimisation and I/O of the study; th
 workflow around it (``Snakefile``, ``workflow/rules``, ``scripts``) only wires files together.
 """
 
-from importlib.metadata import PackageNotFoundError, version
-
-try:
-    __version__ = version("fowtwin")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0+unknown"
+#: The package version (the single source: ``pyproject.toml`` reads it from here). A literal
+#: rather than ``importlib.metadata.version``, which costs about 70 ms in every job process.
+__version__ = "0.1.0"
 
 __all__ = ["__version__"]

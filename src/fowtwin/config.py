@@ -9,14 +9,39 @@ workflow can rely on every key being present.
 from __future__ import annotations
 
 import math
+import sys
 from collections.abc import Callable, Mapping
 from pathlib import Path
 
-import jsonschema
 import yaml
 
 from fowtwin import sweeps
 from fowtwin.errors import ConfigError
+
+
+def _import_jsonschema():
+    """Import jsonschema without the optional IRI grammar of its format checkers.
+
+    ``jsonschema._format`` imports ``rfc3987_syntax`` when it is installed, which compiles a
+    Lark grammar at import time: 1.2 s, paid before every Snakemake run and dry run (measured
+    with ``python -X importtime``). The schema has no ``format`` keyword and validation uses no
+    ``FormatChecker``, so the IRI checks are never used; the module is hidden during the import
+    only and importable again afterwards.
+    """
+    hidden = "rfc3987_syntax" not in sys.modules
+    if hidden:
+        sys.modules["rfc3987_syntax"] = (
+            None  # ImportError inside jsonschema's optional import
+        )
+    try:
+        import jsonschema
+    finally:
+        if hidden:
+            del sys.modules["rfc3987_syntax"]
+    return jsonschema
+
+
+jsonschema = _import_jsonschema()
 
 __all__ = ["CHECKS", "load_config", "validate_config"]
 

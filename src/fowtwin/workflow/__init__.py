@@ -5,56 +5,76 @@ The rule files import only this package: the study's lists and wildcard constrai
 (:mod:`~fowtwin.workflow.engines`), the GA problem specs (:mod:`~fowtwin.workflow.problems`)
 and the GA chains' paths and input functions (:mod:`~fowtwin.workflow.ga`). Workflow
 entries that read and write files live here too (:mod:`~fowtwin.workflow.detection`).
+
+Names are loaded on first use (PEP 562 module ``__getattr__``): a job script that needs one
+helper does not import the GA, archive and detection stacks with it (each costs start-up time
+in every job process).
 """
 
-from fowtwin.archive import archive_name
-from fowtwin.sweeps import module_name, point_config, sweep_points
-from fowtwin.workflow.config_values import (
-    ENGINE_ATTRS,
-    SYNTHESIS_KEYS,
-    config_values,
-    controllers,
-    detection_schemes,
-    fig_test,
-    ga_schemes,
-    inherit_engine,
-    provenance,
-    provenance_of,
-    reference_trains,
-    synthesis,
-    tests,
-    tuned_scheme,
-    wildcard_constraints,
-)
-from fowtwin.workflow.engines import (
-    ENGINE_INPUTS,
-    OPENFAST_WORK_DIR,
-    engine_inputs,
-    engine_settings,
-    resolved_engine,
-    run_retries,
-    surrogate_engine_attrs,
-)
-from fowtwin.workflow.ga import (
-    GA_MODES,
-    GAProblemSpec,
-    ask_inputs,
-    ask_path,
-    chain_generations,
-    checkpoint_path,
-    final_checkpoint,
-    individual_inputs,
-    individual_path,
-    previous_generation,
-    step_inputs,
-)
-from fowtwin.workflow.problems import (
-    BATCH_ENGINES,
-    detection_problem,
-    ga_problems,
-    lookup_problem,
-    lookup_train,
-)
+import importlib
+
+#: Public name -> the module that defines it.
+_LAZY = {
+    "archive_name": "fowtwin.archive",
+    "module_name": "fowtwin.sweeps",
+    "point_config": "fowtwin.sweeps",
+    "sweep_points": "fowtwin.sweeps",
+    "ENGINE_ATTRS": "fowtwin.workflow.config_values",
+    "SYNTHESIS_KEYS": "fowtwin.workflow.config_values",
+    "config_values": "fowtwin.workflow.config_values",
+    "controllers": "fowtwin.workflow.config_values",
+    "detection_schemes": "fowtwin.workflow.config_values",
+    "fig_test": "fowtwin.workflow.config_values",
+    "ga_schemes": "fowtwin.workflow.config_values",
+    "inherit_engine": "fowtwin.workflow.config_values",
+    "provenance": "fowtwin.workflow.config_values",
+    "provenance_of": "fowtwin.workflow.config_values",
+    "reference_trains": "fowtwin.workflow.config_values",
+    "synthesis": "fowtwin.workflow.config_values",
+    "tests": "fowtwin.workflow.config_values",
+    "tuned_scheme": "fowtwin.workflow.config_values",
+    "wildcard_constraints": "fowtwin.workflow.config_values",
+    "ENGINE_INPUTS": "fowtwin.workflow.engines",
+    "OPENFAST_WORK_DIR": "fowtwin.workflow.engines",
+    "engine_inputs": "fowtwin.workflow.engines",
+    "engine_settings": "fowtwin.workflow.engines",
+    "resolved_engine": "fowtwin.workflow.engines",
+    "run_retries": "fowtwin.workflow.engines",
+    "surrogate_engine_attrs": "fowtwin.workflow.engines",
+    "GA_MODES": "fowtwin.workflow.ga",
+    "GAProblemSpec": "fowtwin.workflow.ga",
+    "ask_inputs": "fowtwin.workflow.ga",
+    "ask_path": "fowtwin.workflow.ga",
+    "chain_generations": "fowtwin.workflow.ga",
+    "checkpoint_path": "fowtwin.workflow.ga",
+    "final_checkpoint": "fowtwin.workflow.ga",
+    "individual_inputs": "fowtwin.workflow.ga",
+    "individual_path": "fowtwin.workflow.ga",
+    "previous_generation": "fowtwin.workflow.ga",
+    "step_inputs": "fowtwin.workflow.ga",
+    "BATCH_ENGINES": "fowtwin.workflow.problems",
+    "detection_problem": "fowtwin.workflow.problems",
+    "ga_problems": "fowtwin.workflow.problems",
+    "lookup_problem": "fowtwin.workflow.problems",
+    "lookup_train": "fowtwin.workflow.problems",
+}
+
+
+def __getattr__(name):
+    try:
+        module = _LAZY[name]
+    except KeyError:
+        raise AttributeError(
+            f"module 'fowtwin.workflow' has no attribute {name!r}"
+        ) from None
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted([*globals(), *_LAZY])
+
 
 __all__ = [
     "archive_name",
