@@ -1,49 +1,6 @@
-"""Sea-state detection: PSSC, CSSC and FSSC detectors and the objective of eq. 7.
-
-At evaluation instants t_k every ``update_interval`` seconds a detector estimates the sea
-state from the zero up-crossing waves of a window around t_k (section "SS detection scheme
-and optimization" of the reference study [1]_, eqs 3-7, fig 5):
-
-* **PSSC** (past): waves of the past window (t − P1, t], weight w = 1.
-* **CSSC** (current): the same window with the polynomial weight of eqs 3-6,
-  ``w(τ) = a τ² + b τ`` (c = 0), τ = t_end − (t − P1) the wave's time since the window
-  start, ``b = 2 P2 / P1`` (eq. 6) and ``a = (1 − b P1) / P1²`` (eq. 5), so that w = 0 at the
-  window start, w = 1 at "now", and P2 = 1/2 is the linear weight τ / P1.
-* **FSSC** (future): the CSSC window plus the forecast waves of (t, t + P3], each with the
-  constant weight P4 = w_F. The forecast comes from a ``forecast`` callable
-  (see :func:`designed_forecast`, the study's assumption that the forecast is the designed
-  wave train itself), so a real wave predictor can be plugged in.
-
-**Which time places a wave in a window.** A wave is known once it is complete, so a wave
-belongs to a window, and gets its weight, by its *end* crossing time t_end: it is in the past
-window when t − P1 < t_end ≤ t and in the future window when t < t_end ≤ t + P3.
-
-**How weights enter.** The estimates are the weighted significant statistics of
-:func:`fowtwin.waves.significant_wave_statistics`: waves ranked by height, the "highest third"
-is the highest waves whose cumulative weight reaches one third of the window's total weight
-(the boundary wave enters with the fraction that fills it), and Hs (H1/3) and Te (T1/3, the
-study's T_s "average of the third biggest wave period") are the weighted means of height and
-period over that third. Weight therefore acts like a number of copies of a wave.
-
-**Too few waves.** When a window holds fewer than ``min_waves`` (default 3) waves with
-positive weight, the previous instant's estimate is held (flag ``estimate_held``); instants
-before the first valid estimate are NaN and are left out of eq. 7 (their number is in the
-flag). No NaN reaches the objective.
-
-**Objective (eq. 7).** C = (1/N) Σ_k ½ (|Hs_k − Hs_target,k| + |Te_k − Tp_target,k|) over the
-N evaluation instants with an estimate, the designed Hs(t), Tp(t) of the test taken at t_k.
-The ``‖·‖`` of eq. 7 is read as the absolute value at each instant (a two-norm of a scalar);
-the unit mix (m + s) is the study's.
-
-Speed: a detector is evaluated at all instants at once. The candidate waves of every instant
-(the widest past and future windows of the search) are ranked by height once
-(:class:`WindowedWaves`); a detector then only computes weights and cumulative sums on that
-(instants × candidates) matrix, with no sorting.
-
-References
-----------
-.. [1] The reference study, "Digital Twin Model Development for Mitigating Floating Offshore
-   Wind Turbine Motions Due to Wave Actions", eqs 3-7, Tables 2-3, figs 5-6.
+"""The detectors and their objective: weights (eqs 3-6), windowed candidate waves, PSSC/CSSC/FSSC
+estimates and eq. 7, and the GA evaluator. Part of :mod:`fowtwin.detection` (see its docstring
+for the equations and references).
 """
 
 from __future__ import annotations
@@ -52,7 +9,6 @@ import logging
 from collections.abc import Callable, Mapping
 
 import numpy as np
-import pandas as pd
 import xarray as xr
 
 from fowtwin.io import read_dataset
@@ -60,22 +16,6 @@ from fowtwin.waves import zero_upcrossing_waves
 
 logger = logging.getLogger(__name__)
 
-__all__ = [
-    "FORECASTS",
-    "PARAMETER_UNITS",
-    "SCHEMES",
-    "DetectionObjective",
-    "WindowedWaves",
-    "designed_forecast",
-    "detect",
-    "detection_dataset",
-    "evaluation_instants",
-    "ga_evaluator",
-    "objective",
-    "polynomial_weight",
-    "best_parameters",
-    "table3",
-]
 
 #: Detector name -> its parameters (genes), in order.
 SCHEMES = {
@@ -551,132 +491,3 @@ def _forecast(name):
         raise ValueError(
             f"forecast {name!r} is not known; choose one of {list(FORECASTS)}"
         ) from None
-
-
-# --- outputs --------------------------------------------------------------------------------
-
-
-def detection_dataset(
-    train,
-    parameters,
-    *,
-    scheme,
-    update_interval_s,
-    forecast="designed",
-    min_waves=3,
-    test=None,
-):
-    """The detector's estimates over a test with given parameters (``detection/{scheme}_{test}.nc``).
-
-    Parameters
-    ----------
-    train : xarray.Dataset
-        Test train (``Wave1Elev``, ``Hs_target``, ``Tp_target``).
-    parameters : Mapping
-        P1..P4 values; the scheme's parameters must be present, others are ignored.
-    scheme : {"pssc", "cssc", "fssc"}
-    update_interval_s : float
-        Δu. [s]
-    forecast : str
-        Name in :data:`FORECASTS`.
-    min_waves : int
-    test : str, optional
-        Test name (attribute).
-
-    Returns
-    -------
-    xarray.Dataset
-        ``Hs_detected``, ``Te_detected``, ``Hs_target``, ``Tp_target``, ``n_waves_window``,
-        ``estimate_held`` on ``time`` (instants); scalars ``P1``..``P4`` (NaN = not a
-        parameter of the scheme) and ``detection_objective``.
-    """
-    _check_scheme(scheme)
-    p = {k: float(parameters[k]) for k in SCHEMES[scheme]}
-    waves = zero_upcrossing_waves(train["Wave1Elev"].values, train["time"].values)
-    instants = evaluation_instants(train["time"].values, update_interval_s)
-    ds = detect(
-        waves,
-        instants,
-        scheme=scheme,
-        forecast=_forecast(forecast),
-        min_waves=min_waves,
-        **p,
-    )
-    hs_t, tp_t = _targets(train, instants)
-    ds["Hs_target"] = ("time", hs_t)
-    ds["Tp_target"] = ("time", tp_t)
-    for k in SCHEMES["fssc"]:
-        ds[k] = ((), p.get(k, np.nan))
-    ds["detection_objective"] = (
-        (),
-        objective(ds["Hs_detected"], ds["Te_detected"], hs_t, tp_t),
-    )
-    ds.attrs.update(
-        scheme=scheme, forecast=forecast, update_interval_s=float(update_interval_s)
-    )
-    if test is not None:
-        ds.attrs["test"] = str(test)
-    logger.info(
-        "%s %s: objective %.4g with %s",
-        scheme.upper(),
-        test or "",
-        float(ds["detection_objective"]),
-        p,
-    )
-    return ds
-
-
-def best_parameters(best, scheme):
-    """P1..P4 of a GA result (``ga/{problem}/best.nc``) for a scheme.
-
-    Parameters
-    ----------
-    best : xarray.Dataset
-        With ``ga_best_genes`` on ``gene``.
-    scheme : {"pssc", "cssc", "fssc"}
-        The scheme to evaluate; its parameters must be genes of the result (PSSC takes the
-        P1 of a CSSC result).
-
-    Returns
-    -------
-    dict
-    """
-    genes = dict(
-        zip(
-            best["gene"].values.tolist(),
-            best["ga_best_genes"].values.tolist(),
-            strict=True,
-        )
-    )
-    missing = [k for k in SCHEMES[_check_scheme(scheme)] if k not in genes]
-    if missing:
-        raise ValueError(
-            f"GA result has genes {list(genes)}; {scheme} needs {missing} too"
-        )
-    return {k: genes[k] for k in SCHEMES[scheme]}
-
-
-def table3(datasets):
-    """Table 3 of the study from detection datasets.
-
-    Parameters
-    ----------
-    datasets : iterable of xarray.Dataset
-        :func:`detection_dataset` outputs (attributes ``scheme`` and ``test``).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``scheme, test, P1, P2, P3, P4, Obj`` (NaN = not a parameter of the scheme).
-    """
-    rows = []
-    for ds in datasets:
-        rows.append(
-            {
-                "scheme": ds.attrs["scheme"].upper(),
-                "test": ds.attrs.get("test", ""),
-                **{k: float(ds[k]) for k in SCHEMES["fssc"]},
-                "Obj": float(ds["detection_objective"]),
-            }
-        )
-    return pd.DataFrame(rows, columns=["scheme", "test", "P1", "P2", "P3", "P4", "Obj"])
