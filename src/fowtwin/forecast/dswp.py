@@ -258,8 +258,9 @@ class LinearWavePredictor:
             raise ValueError(f"frequency_step = {frequency_step!r} Hz must be > 0")
         nf = int(np.floor((f_hi - f_lo) / df + 1e-9)) + 1
         self.frequency = f_lo + df * np.arange(nf)
+        self._zone_band = band if zone_band is None else tuple(zone_band)
         self.zone = predictable_zone(
-            band if zone_band is None else zone_band, depth_m, distance_m, self.window_s
+            self._zone_band, depth_m, distance_m, self.window_s
         )
         self.outside = outside
         omega = 2 * np.pi * self.frequency
@@ -372,7 +373,7 @@ class LinearWavePredictor:
         return self.predict(np.asarray(times, dtype=float) - issued)
 
 
-def predict_record(predictor, time, probe, issue_times, horizon):
+def predict_record(predictor, time, probe, issue_times, horizon, *, cut=True):
     """Predictions of a whole probe record, issued at given instants (batch, causal).
 
     Equivalent to feeding ``predictor`` sample by sample and calling
@@ -390,6 +391,10 @@ def predict_record(predictor, time, probe, issue_times, horizon):
         Update instants; each uses the samples up to the newest one ≤ the instant. [s]
     horizon : array-like
         τ, horizons. [s]
+    cut : bool
+        True (default): outside the zone the elevation is the predictor's fallback. False,
+        for diagnostics only (error vs horizon beyond the zone): the raw linear
+        prediction everywhere, still flagged by ``forecast_valid``.
 
     Returns
     -------
@@ -414,7 +419,8 @@ def predict_record(predictor, time, probe, issue_times, horizon):
     rows = np.clip(last[:, None] + offsets[None, :], 0, max(t.size - 1, 0))
     eta = y[rows] @ predictor.operator(tau).T
     ok = predictor.valid(tau)[None, :] & ready[:, None]
-    eta = np.where(ok, eta, OUTSIDE_FALLBACKS[predictor.outside])
+    if cut:
+        eta = np.where(ok, eta, OUTSIDE_FALLBACKS[predictor.outside])
     issued = np.where(last >= 0, t[np.maximum(last, 0)], np.nan)
     return xr.Dataset(
         {
@@ -432,6 +438,6 @@ def predict_record(predictor, time, probe, issue_times, horizon):
             "window_s": predictor.window_s,
             "zone_min_s": predictor.zone[0],
             "zone_max_s": predictor.zone[1],
-            "fallback_outside_zone": predictor.outside,
+            "fallback_outside_zone": predictor.outside if cut else "none (uncut)",
         },
     )
