@@ -266,8 +266,10 @@ def test_dswp_noise_degrades_gracefully():
         ).values
         errs.append(_nrms(comps, pred, probe, t, horizon, issue)[0].mean())
     assert np.all(np.diff(errs) > 0), errs
-    # the fit averages the noise: the error stays below the probe's own noise level 4·frac
-    assert all(e < 4 * frac for e, frac in zip(errs[1:], (0.05, 0.1, 0.2), strict=True))
+    # the block-mean fit averages the out-of-band noise: the error stays below 2 x the
+    # noise fraction, i.e. half the probe's own relative noise (std 4 frac of σ_η)
+    fracs = (0.05, 0.1, 0.2)
+    assert all(e < 2 * f for e, f in zip(errs[1:], fracs, strict=True)), errs
 
 
 def test_streaming_matches_batch_and_is_causal():

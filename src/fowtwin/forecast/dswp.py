@@ -43,6 +43,12 @@ DEFAULT_DISTANCE_M = 2000.0
 #: SS1's slowest significant waves (0.335 Hz) need 941 s, its zone starts at τ = 41 s.
 DEFAULT_WINDOW_S = 900.0
 
+#: Operators M(τ) kept per predictor (oldest dropped first).
+_CACHE_SIZE = 8
+
+#: Windows per block of :func:`predict_record`.
+_BATCH = 128
+
 #: What a prediction holds outside the predictable zone (values are never extrapolated).
 OUTSIDE_FALLBACKS = {"nan": np.nan, "zero": 0.0}
 
@@ -185,13 +191,18 @@ class LinearWavePredictor:
         Step of the fitted frequency grid; default 1 / (2 T), half the window's
         resolution (the ridge term keeps the finer grid well posed). [Hz]
     fit_step : float, optional
-        Step between fitted window samples, a multiple of ``dt``; default the largest
-        multiple of ``dt`` that keeps 4 samples per period of f_high. [s]
+        Step between fitted window values, a multiple of ``dt``: each value is the mean of
+        the ``fit_step / dt`` samples ending at it (a boxcar anti-alias filter, whose
+        response is part of the design matrix); default the largest multiple of ``dt``
+        that keeps 4 values per period of f_high. [s]
     regularisation : float
         λ of the ridge term, relative to the mean diagonal of AᵀA. [-]
     outside : str
         Fallback outside the zone: ``"nan"`` or ``"zero"``; such samples are flagged
         not ``valid``.
+    horizon : array-like, optional
+        Default horizons τ of :meth:`predict`, whose operator is precomputed (e.g. the
+        detector's (0, P3] at the sample step). [s]
 
     Raises
     ------
@@ -202,8 +213,11 @@ class LinearWavePredictor:
     Notes
     -----
     Probe model over the window, with s = time − t (t the newest sample, s ∈ [−T, 0]):
-    η_p(t + s) = Σ_j A_j cos(ω_j s) + B_j sin(ω_j s). The ridge solution
-    c = (AᵀA + λ I)⁻¹ Aᵀ y and the propagation to the hull,
+    η_p(t + s) = Σ_j A_j cos(ω_j s) + B_j sin(ω_j s). The fitted data y are block means
+    of ``fit_step / dt`` samples (the design matrix A holds the same means of the cosines
+    and sines), so white measurement noise outside the band is averaged out rather than
+    aliased into it. The ridge solution c = (AᵀA + λ I)⁻¹ Aᵀ y and the propagation to
+    the hull,
     η_h(t + τ) = Σ_j A_j cos(ω_j τ − k_j L) + B_j sin(ω_j τ − k_j L), combine into one
     operator M(τ) = G(τ) (AᵀA + λ I)⁻¹ Aᵀ, computed once per horizon set (cached).
     Valid horizons are those of :func:`predictable_zone` for ``zone_band`` and the
@@ -223,6 +237,7 @@ class LinearWavePredictor:
         fit_step=None,
         regularisation=1e-3,
         outside="nan",
+        horizon=None,
     ):
         f_lo, f_hi = (float(x) for x in band)
         if not 0 < f_lo < f_hi:
@@ -250,9 +265,9 @@ class LinearWavePredictor:
         self.depth_m = float(depth_m)
         self.dt = float(dt)
         self.stride = stride
-        self.n_fit = int(np.floor(window_s / (stride * dt) + 1e-9)) + 1
-        self.window_s = (self.n_fit - 1) * stride * dt
-        self.buffer_len = (self.n_fit - 1) * stride + 1
+        self.n_fit = max(2, int(np.floor(window_s / (stride * dt) + 1e-9)))
+        self.buffer_len = self.n_fit * stride
+        self.window_s = (self.buffer_len - 1) * dt
         df = 0.5 / self.window_s if frequency_step is None else float(frequency_step)
         if not df > 0:
             raise ValueError(f"frequency_step = {frequency_step!r} Hz must be > 0")
@@ -266,17 +281,23 @@ class LinearWavePredictor:
         omega = 2 * np.pi * self.frequency
         self._omega = omega
         self._kl = np.asarray(wavenumber(self.frequency, depth_m)) * self.distance_m
+        # block j = mean of the stride samples ending at s_j (an anti-alias boxcar)
         s = -(self.n_fit - 1 - np.arange(self.n_fit)) * stride * dt
-        design = np.hstack([np.cos(np.outer(s, omega)), np.sin(np.outer(s, omega))])
+        lag = np.arange(stride) * dt
+        gain = np.exp(-1j * np.outer(lag, omega)).mean(0)  # boxcar response per ω
+        rot = np.exp(1j * np.outer(s, omega)) * gain
+        design = np.hstack([rot.real, rot.imag])
         gram = design.T @ design
         lam = regularisation * np.trace(gram) / gram.shape[0]
         # (AᵀA + λI)⁻¹ Aᵀ via Cholesky: the fit operator, shape (2 nf, n_fit)
         chol = np.linalg.cholesky(gram + lam * np.eye(gram.shape[0]))
         self._fit = np.linalg.solve(chol.T, np.linalg.solve(chol, design.T))
         self._cache = {}
-        self._buf = np.zeros(self.buffer_len)
-        self._count = 0
-        self._last_time = None
+        self.horizon = None
+        if horizon is not None:
+            self.horizon = np.atleast_1d(np.asarray(horizon, dtype=float))
+            self.operator(self.horizon)
+        self.reset()
 
     # --- streaming ---------------------------------------------------------------------
     def update(self, time, samples):
@@ -312,6 +333,12 @@ class LinearWavePredictor:
         self._count += t.size
         self._last_time = float(t[-1])
 
+    def reset(self):
+        """Forget all samples (start a new record); the precomputed operators are kept."""
+        self._buf = np.zeros(self.buffer_len)
+        self._count = 0
+        self._last_time = None
+
     @property
     def ready(self):
         """True once a full window has arrived."""
@@ -328,28 +355,42 @@ class LinearWavePredictor:
         Returns
         -------
         numpy.ndarray, shape (n_horizon, n_fit)
-            Multiplies the window samples (oldest first, every ``stride``-th). [-]
+            Multiplies the window's block means (oldest first). [-]
         """
         tau = np.atleast_1d(np.asarray(horizon, dtype=float))
         key = tau.tobytes()
         if key not in self._cache:
-            arg = np.outer(tau, self._omega) - self._kl
-            prop = np.hstack([np.cos(arg), np.sin(arg)])
-            self._cache[key] = prop @ self._fit
+            if len(self._cache) >= _CACHE_SIZE:
+                self._cache.pop(next(iter(self._cache)))
+            self._cache[key] = self._propagator(tau) @ self._fit
         return self._cache[key]
+
+    def _window(self, samples):
+        """Block means (rows of ``stride`` samples) of windows, shape (..., n_fit)."""
+        shape = samples.shape[:-1] + (self.n_fit, self.stride)
+        return samples.reshape(shape).mean(-1)
+
+    def _propagator(self, tau):
+        """G(τ): fitted cos/sin amplitudes → hull elevation at t + τ."""
+        arg = np.outer(tau, self._omega) - self._kl
+        return np.hstack([np.cos(arg), np.sin(arg)])
 
     def valid(self, horizon):
         """True where τ lies in the predictable zone (:func:`predictable_zone`)."""
         tau = np.asarray(horizon, dtype=float)
         return (tau >= self.zone[0]) & (tau <= self.zone[1])
 
-    def predict(self, horizon):
+    def predict(self, horizon=None):
         """Hull elevation at t + τ, t the newest probe sample, cut to the zone.
+
+        Horizons whose operator is cached (the constructor's ``horizon``, or any passed
+        to :meth:`operator`) cost one matrix-vector product; others go through the fitted
+        amplitudes (fit, then propagate) and are not cached.
 
         Parameters
         ----------
-        horizon : array-like
-            τ, horizons. [s]
+        horizon : array-like, optional
+            τ, horizons; default the constructor's ``horizon``. [s]
 
         Returns
         -------
@@ -357,10 +398,19 @@ class LinearWavePredictor:
             Outside the zone, or before the window is full, ``elevation`` holds the
             ``outside`` fallback and ``valid`` is False: nothing is extrapolated.
         """
+        if horizon is None:
+            if self.horizon is None:
+                raise ValueError(
+                    "predict() needs horizon= (no default horizon was set)"
+                )
+            horizon = self.horizon
         tau = np.atleast_1d(np.asarray(horizon, dtype=float))
         ok = self.valid(tau) & self.ready
-        if self.ready:
-            eta = self.operator(tau) @ self._buf[:: self.stride]
+        window = self._window(self._buf[None, :])[0]
+        if self.ready and tau.tobytes() in self._cache:
+            eta = self._cache[tau.tobytes()] @ window
+        elif self.ready:
+            eta = self._propagator(tau) @ (self._fit @ window)
         else:
             eta = np.zeros(tau.shape)
         eta = np.where(ok, eta, OUTSIDE_FALLBACKS[self.outside])
@@ -415,9 +465,12 @@ def predict_record(predictor, time, probe, issue_times, horizon, *, cut=True):
     issue = np.atleast_1d(np.asarray(issue_times, dtype=float))
     last = np.searchsorted(t, issue + 1e-9 * predictor.dt, side="right") - 1
     ready = last >= predictor.buffer_len - 1
-    offsets = -(predictor.n_fit - 1 - np.arange(predictor.n_fit)) * predictor.stride
-    rows = np.clip(last[:, None] + offsets[None, :], 0, max(t.size - 1, 0))
-    eta = y[rows] @ predictor.operator(tau).T
+    offsets = np.arange(1 - predictor.buffer_len, 1)
+    op = predictor.operator(tau).T
+    eta = np.empty((issue.size, tau.size))
+    for i in range(0, issue.size, _BATCH):  # bounds memory to _BATCH windows
+        rows = np.clip(last[i : i + _BATCH, None] + offsets, 0, max(t.size - 1, 0))
+        eta[i : i + _BATCH] = predictor._window(y[rows]) @ op
     ok = predictor.valid(tau)[None, :] & ready[:, None]
     if cut:
         eta = np.where(ok, eta, OUTSIDE_FALLBACKS[predictor.outside])
