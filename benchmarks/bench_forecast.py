@@ -5,6 +5,16 @@ Run: python benchmarks/bench_forecast.py [--noise 0.05] [--test storm]
 (prints medians and tables; not part of CI)
 """
 
+# ruff: noqa: E402  (the BLAS thread count must be set before numpy is imported)
+
+import os
+
+# One BLAS thread, as in a `threads: 1` Snakemake job: on this shared 2-core machine a
+# multi-threaded mat-vec of this size spins against the other jobs (medians of ~8 ms
+# instead of < 1 ms). Override by setting the variables before running.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
 import argparse
 import time
 from functools import partial
