@@ -29,6 +29,7 @@ from fowtwin.forecast import (
     DEFAULT_DISTANCE_M,
     DEFAULT_WINDOW_S,
     LinearWavePredictor,
+    forecast_error,
     predict_record,
     probe_elevation,
     probe_test_train,
@@ -191,13 +192,10 @@ def test_record(test, noise, seed):
     t = hull["time"].values
     eta = hull["Wave1Elev"].values
     issue = np.arange(DEFAULT_WINDOW_S + 1.0, t[-1] - HORIZONS[-1] - 1.0, 30.0)
-    err = _nrms(
-        pred,
-        t,
-        probe["probe_elevation"].values,
-        lambda x: np.interp(x, t, eta),
-        issue,
+    fc = predict_record(
+        pred, t, probe["probe_elevation"].values, issue, HORIZONS, cut=False
     )
+    err = forecast_error(fc, t, eta)["forecast_nrms_error"].values
     print(f"\ntest '{test}' (ramped blocks {names}), one predictor for all blocks:")
     print(_row(test[:6], pred.zone, err))
 

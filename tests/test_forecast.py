@@ -9,11 +9,13 @@ import yaml
 from scipy.optimize import brentq
 from scipy.signal import hilbert
 
+from fowtwin import io
 from fowtwin.constants import GRAVITY as G
 from fowtwin.forecast import (
     DEFAULT_DISTANCE_M,
     DEFAULT_WINDOW_S,
     LinearWavePredictor,
+    forecast_error,
     group_velocity,
     phase_velocity,
     predict_record,
@@ -325,3 +327,49 @@ def test_predictor_outside_fallback_nan_and_errors():
     pred.update([0.0, 0.5], [0.1, 0.2])
     with pytest.raises(ValueError, match="continue"):
         pred.update([2.0], [0.0])
+
+
+def test_forecast_error_of_perfect_and_zero_forecasts():
+    t = np.arange(0.0, 600.0, 0.1)
+    eta = np.sin(2 * np.pi * 0.1 * t)
+    issue, tau = np.array([100.0, 200.0, 300.0]), np.array([0.0, 5.0, 10.0])
+    ft = issue[:, None] + tau[None, :]
+    fc = xr.Dataset(
+        {
+            "forecast_elevation": (("issue_time", "horizon"), np.interp(ft, t, eta)),
+            "forecast_time": (("issue_time", "horizon"), ft),
+        },
+        coords={"issue_time": issue, "horizon": tau},
+    )
+    perfect = forecast_error(fc, t, eta)
+    assert np.allclose(perfect["forecast_nrms_error"].values, 0.0)
+    zero = forecast_error(
+        fc.assign(forecast_elevation=fc["forecast_elevation"] * 0), t, eta
+    )
+    truth = perfect["true_elevation"].values
+    expected = np.sqrt((truth**2).mean(0)) / truth.std(0)
+    assert np.allclose(zero["forecast_nrms_error"].values, expected)
+
+
+def test_forecast_datasets_round_trip(tmp_path):
+    kw = dict(ramp_s=30.0, seed=7, dt=0.5)
+    probe = probe_test_train(
+        SEA_STATES,
+        ["SS1", "SS2"],
+        [600.0, 600.0],
+        distance_m=500.0,
+        depth_m=DEPTH,
+        **kw,
+    )
+    pred = LinearWavePredictor(500.0, DEPTH, window_s=300.0, dt=0.5, band=(0.06, 0.3))
+    t = probe["time"].values
+    fc = predict_record(
+        pred, t, probe["probe_elevation"].values, [400.0, 800.0], [0, 30]
+    )
+    for name, ds in (("probe", probe), ("forecast", fc)):
+        io.write_dataset(ds, tmp_path / f"{name}.nc")
+        back = io.read_dataset(tmp_path / f"{name}.nc")
+        io.write_dataset(back, tmp_path / f"{name}2.nc")
+        xr.testing.assert_identical(io.read_dataset(tmp_path / f"{name}2.nc"), back)
+        xr.testing.assert_equal(back, ds)
+    assert back["forecast_valid"].dtype == bool

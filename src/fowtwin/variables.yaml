@@ -237,3 +237,18 @@ bin_period: {units: s, long_name: period of the bin centre}
 steepness: {units: "1", long_name: deep-water wave steepness H/L}
 height_fit: {units: "1", long_name: "coefficients of the 2nd-order fit H(T), highest power first (m s-k)"}
 power: {units: "1", long_name: power of T}
+
+# --- wave forecast (fowtwin.forecast: virtual upstream probe, linear DSWP; issue #14) ------
+issue_time: {units: s, long_name: forecast issue time (newest probe sample used)}
+horizon: {units: s, long_name: forecast horizon after the issue time}
+probe_elevation: {units: m, long_name: wave elevation at the virtual upstream probe, standard_name: sea_surface_elevation}
+Hs_probe: {units: m, long_name: designed Hs at the probe (block weights advected at the peak group velocity)}
+forecast_elevation: {units: m, long_name: predicted wave elevation at the platform centre (linear DSWP)}
+forecast_valid: {units: "1", long_name: forecast inside the predictable zone with a full probe window}
+forecast_time: {units: s, long_name: time of the predicted elevation (issue time + horizon)}
+true_elevation: {units: m, long_name: true wave elevation at the platform centre at the forecast time}
+forecast_error: {units: m, long_name: predicted minus true wave elevation at the platform centre}
+forecast_nrms_error: {units: "1", long_name: RMS forecast error over issue times / std of the true elevation}
+wavenumber: {units: rad m-1, long_name: wavenumber of linear waves (finite depth)}
+phase_velocity: {units: m s-1, long_name: phase velocity of linear waves (finite depth)}
+group_velocity: {units: m s-1, long_name: group velocity of linear waves (finite depth)}

@@ -15,6 +15,7 @@ module                        contents
                               :func:`probe_test_train` of a ramped test
 :mod:`.dswp`                  :class:`LinearWavePredictor` (streaming ``update`` /
                               ``predict``), :func:`predict_record` (batch),
+                              :func:`forecast_error` (error vs horizon),
                               :func:`predictable_zone`, :func:`significant_band`
 ============================  =========================================================
 
@@ -39,6 +40,7 @@ from fowtwin.forecast.dswp import (
     DEFAULT_WINDOW_S,
     LinearWavePredictor,
     WavePrediction,
+    forecast_error,
     predict_record,
     predictable_zone,
     significant_band,
@@ -51,6 +53,7 @@ __all__ = [
     "LinearWavePredictor",
     "WavePrediction",
     "component_hs",
+    "forecast_error",
     "group_velocity",
     "phase_velocity",
     "predict_record",

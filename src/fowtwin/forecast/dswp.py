@@ -30,6 +30,7 @@ __all__ = [
     "DEFAULT_WINDOW_S",
     "LinearWavePredictor",
     "WavePrediction",
+    "forecast_error",
     "predict_record",
     "predictable_zone",
     "significant_band",
@@ -493,4 +494,50 @@ def predict_record(predictor, time, probe, issue_times, horizon, *, cut=True):
             "zone_max_s": predictor.zone[1],
             "fallback_outside_zone": predictor.outside if cut else "none (uncut)",
         },
+    )
+
+
+def forecast_error(forecast, time, elevation):
+    """Error of a forecast record against the true hull elevation, per horizon.
+
+    Parameters
+    ----------
+    forecast : xarray.Dataset
+        From :func:`predict_record` (``forecast_elevation``, ``forecast_time``).
+    time : array-like
+        Times of the true hull record (increasing). [s]
+    elevation : array-like
+        True hull elevation (``Wave1Elev``). [m]
+
+    Returns
+    -------
+    xarray.Dataset
+        ``true_elevation`` and ``forecast_error`` (forecast − truth) [m] on
+        (``issue_time``, ``horizon``), NaN where either is missing (outside the record or
+        the zone of a cut forecast); ``forecast_nrms_error`` [-] on ``horizon``: the RMS
+        error over the issue times divided by the standard deviation of the truth there.
+    """
+    ft = forecast["forecast_time"].values
+    truth = np.interp(
+        ft.ravel(),
+        np.asarray(time, float),
+        np.asarray(elevation, float),
+        left=np.nan,
+        right=np.nan,
+    ).reshape(ft.shape)
+    err = forecast["forecast_elevation"].values - truth
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ok = np.isfinite(err)
+        n = ok.sum(0)
+        rms = np.sqrt(np.where(ok, err**2, 0.0).sum(0) / n)
+        tv = np.where(ok, truth, np.nan)
+        nrms = np.where(n > 1, rms / np.nanstd(tv, axis=0), np.nan)
+    dims = ("issue_time", "horizon")
+    return xr.Dataset(
+        {
+            "true_elevation": (dims, truth),
+            "forecast_error": (dims, np.where(ok, err, np.nan)),
+            "forecast_nrms_error": ("horizon", nrms),
+        },
+        coords={"issue_time": forecast["issue_time"], "horizon": forecast["horizon"]},
     )
