@@ -108,6 +108,17 @@ def wavenumber(frequency, depth, *, g=GRAVITY):
     )
 
 
+def _phase_velocity(frequency, depth, g):
+    """c_p [m/s] and kh [-], one dispersion solve."""
+    k, kh, omega = _kh(frequency, depth, g)
+    h = np.broadcast_to(_check_depth(depth), np.shape(k))
+    if np.any((k == 0) & ~np.isfinite(h)):
+        raise ValueError("phase velocity of f = 0 Hz in deep water is unbounded")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        c = np.where(k > 0, omega / np.where(k > 0, k, 1.0), np.sqrt(g * h))
+    return c, kh
+
+
 def phase_velocity(frequency, depth, *, g=GRAVITY):
     """Phase velocity c_p = ω / k of linear waves in water of finite depth.
 
@@ -134,12 +145,7 @@ def phase_velocity(frequency, depth, *, g=GRAVITY):
     -----
     c_p = sqrt(g tanh(k h) / k); deep water g / ω, shallow water sqrt(g h).
     """
-    k, kh, omega = _kh(frequency, depth, g)
-    h = np.broadcast_to(_check_depth(depth), np.shape(k))
-    if np.any((k == 0) & ~np.isfinite(h)):
-        raise ValueError("phase velocity of f = 0 Hz in deep water is unbounded")
-    with np.errstate(divide="ignore", invalid="ignore"):
-        c = np.where(k > 0, omega / np.where(k > 0, k, 1.0), np.sqrt(g * h))
+    c, _ = _phase_velocity(frequency, depth, g)
     return _wrap(
         c,
         frequency,
@@ -153,12 +159,8 @@ def group_velocity(frequency, depth, *, g=GRAVITY):
 
     Parameters
     ----------
-    frequency : float, array-like or xarray.DataArray
-        Wave frequency, ≥ 0. [Hz]
-    depth : float or array-like
-        Water depth (``numpy.inf`` for deep water). [m]
-    g : float
-        Gravitational acceleration. [m s-2]
+    frequency, depth, g
+        As for :func:`phase_velocity`: [Hz], [m], [m s-2].
 
     Returns
     -------
@@ -180,8 +182,7 @@ def group_velocity(frequency, depth, *, g=GRAVITY):
     .. [2] R. G. Dean and R. A. Dalrymple, "Water Wave Mechanics for Engineers and
        Scientists", World Scientific, 1991, doi:10.1142/1232.
     """
-    cp = np.asarray(phase_velocity(frequency, depth, g=g), dtype=float)
-    _, kh, _ = _kh(frequency, depth, g)
+    cp, kh = _phase_velocity(frequency, depth, g)
     two = 2.0 * np.asarray(kh)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         ratio = np.where(two < 700, two / np.sinh(np.where(two < 700, two, 1.0)), 0.0)

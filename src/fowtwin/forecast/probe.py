@@ -163,11 +163,7 @@ def probe_test_train(
     depth_m,
     noise_fraction=0.0,
     rng=None,
-    n_components=500,
-    alpha=320.0,
-    cutoff="table",
-    cutoff_fraction=0.001,
-    apply_c_cal=False,
+    **synthesis,
 ):
     """Virtual-probe record of a sea-state-varying test (:func:`fowtwin.waves.test_train`).
 
@@ -188,8 +184,10 @@ def probe_test_train(
         Noise standard deviation as a fraction of the probe's Hs(t) (``Hs_probe``). [-]
     rng : numpy.random.Generator or int, optional
         Noise source; required when ``noise_fraction`` > 0.
-    n_components, alpha, cutoff, cutoff_fraction, apply_c_cal
-        As for :func:`fowtwin.waves.sea_state_train`.
+    **synthesis
+        ``n_components``, ``alpha``, ``cutoff``, ``cutoff_fraction``, ``apply_c_cal``
+        of :func:`fowtwin.waves.sea_state_train` (which rejects any other name), as
+        given to :func:`fowtwin.waves.test_train`.
 
     Returns
     -------
@@ -224,18 +222,9 @@ def probe_test_train(
         spec = sea_states[name]
         i0 = int(round(starts[k] / dt))
         i1 = min(n, int(round((ends[k] + ramp_s) / dt)) + 1)
-        comps = sea_state_train(
-            name,
-            spec,
-            seed=seed,
-            duration=dt,
-            dt=dt,
-            n_components=n_components,
-            alpha=alpha,
-            cutoff=cutoff,
-            cutoff_fraction=cutoff_fraction,
-            apply_c_cal=apply_c_cal,
-        )[["component_frequency", "component_amplitude", "component_phase"]]
+        comps = sea_state_train(name, spec, seed=seed, duration=dt, dt=dt, **synthesis)[
+            ["component_frequency", "component_amplitude", "component_phase"]
+        ]
         j0, j1, part = _block_probe(
             comps, time, i0, i1, n, dt, starts, ramp_s, k, L, depth_m
         )
