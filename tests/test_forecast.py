@@ -324,9 +324,22 @@ def test_predictor_outside_fallback_nan_and_errors():
         LinearWavePredictor(
             1000.0, DEPTH, window_s=300.0, dt=0.5, band=(0.06, 0.2), fit_step=0.7
         )
+    with pytest.raises(ValueError, match="horizon"):
+        pred.predict()
     pred.update([0.0, 0.5], [0.1, 0.2])
     with pytest.raises(ValueError, match="continue"):
         pred.update([2.0], [0.0])
+
+
+def test_predictor_default_horizon_and_absolute_times_agree():
+    kw = dict(window_s=300.0, dt=0.5, band=(0.06, 0.2))
+    pred = LinearWavePredictor(1000.0, DEPTH, horizon=[0.0, 10.0, 40.0], **kw)
+    t = np.arange(0.0, 400.0, 0.5)
+    pred.update(t, np.cos(2 * np.pi * 0.1 * t))
+    by_default = pred.predict()
+    at = pred.predict_at(t[-1] + np.array([0.0, 10.0, 40.0]))
+    assert np.allclose(by_default.elevation, at.elevation, atol=1e-10)
+    assert np.array_equal(by_default.valid, at.valid) and by_default.valid.all()
 
 
 def test_forecast_error_of_perfect_and_zero_forecasts():

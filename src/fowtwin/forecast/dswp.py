@@ -419,7 +419,18 @@ class LinearWavePredictor:
         return WavePrediction(issued, tau, issued + tau, eta, ok)
 
     def predict_at(self, times):
-        """Hull elevation at absolute times (see :meth:`predict`). [s] → WavePrediction"""
+        """Hull elevation at absolute times, cut to the zone as :meth:`predict` does.
+
+        Parameters
+        ----------
+        times : array-like
+            Absolute times t + τ. [s]
+
+        Returns
+        -------
+        WavePrediction
+            As :meth:`predict` (all invalid before the first update).
+        """
         issued = np.nan if self._last_time is None else self._last_time
         return self.predict(np.asarray(times, dtype=float) - issued)
 
