@@ -40,8 +40,10 @@ __all__ = [
 #: h = 200 m (SS4's fastest significant group velocity, 18.3 m/s at 0.048 Hz, sets it).
 DEFAULT_DISTANCE_M = 2000.0
 
-#: Default probe window [s]: ≥ L / c_g,min of SS2-SS4, so their zones include the nowcast;
-#: SS1's slowest significant waves (0.335 Hz) need 941 s, its zone starts at τ = 41 s.
+#: Default probe window [s]: ≥ L / c_g,min of every sea state (SS1's slowest significant
+#: waves, 0.335 Hz at 2.33 m/s, need 858 s), so every zone includes the nowcast τ = 0.
+#: Zones at the defaults (99.5 % band, h = 200 m): SS1 [−41, 194] s, SS2 [−238, 148] s,
+#: SS3 [−295, 128] s, SS4 [−308, 109] s.
 DEFAULT_WINDOW_S = 900.0
 
 #: Operators M(τ) kept per predictor (oldest dropped first).
