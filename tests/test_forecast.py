@@ -386,3 +386,18 @@ def test_forecast_datasets_round_trip(tmp_path):
         xr.testing.assert_identical(io.read_dataset(tmp_path / f"{name}2.nc"), back)
         xr.testing.assert_equal(back, ds)
     assert back["forecast_valid"].dtype == bool
+
+
+def test_probe_test_train_noise_is_seeded_and_follows_hs():
+    kw = dict(ramp_s=30.0, seed=7, dt=0.1, distance_m=800.0, depth_m=DEPTH)
+    blocks = (SEA_STATES, ["SS1", "SS4"], [600.0, 600.0])
+    clean = probe_test_train(*blocks, **kw)
+    a = probe_test_train(*blocks, noise_fraction=0.05, rng=3, **kw)
+    b = probe_test_train(*blocks, noise_fraction=0.05, rng=3, **kw)
+    xr.testing.assert_identical(a, b)
+    noise = (a["probe_elevation"] - clean["probe_elevation"]).values
+    t = clean["time"].values
+    for lo, hi, hs in ((100.0, 400.0, 3.1), (800.0, 1150.0, 10.9)):
+        inner = (t > lo) & (t < hi)
+        assert np.allclose(clean["Hs_probe"].values[inner], hs)
+        assert noise[inner].std() == pytest.approx(0.05 * hs, rel=0.05)
