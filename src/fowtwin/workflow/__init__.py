@@ -15,6 +15,7 @@ import importlib
 
 #: Public name -> the module that defines it.
 _LAZY = {
+    "run_characterization_tests": "fowtwin.workflow.characterization",
     "archive_name": "fowtwin.archive",
     "module_name": "fowtwin.sweeps",
     "point_config": "fowtwin.sweeps",
@@ -77,6 +78,7 @@ def __dir__():
 
 
 __all__ = [
+    "run_characterization_tests",
     "archive_name",
     "module_name",
     "point_config",
