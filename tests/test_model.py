@@ -7,7 +7,7 @@ from _surrogate_model import built_model, config_tmd_mass
 from fowtwin.deck import base_deck_dir, default_stc_files, read_deck, read_stc_positions
 from fowtwin.errors import DeckError
 from fowtwin.model.build import build_model, model_hash
-from fowtwin.model.mass import ballast_without_tmds
+from fowtwin.model.mass import BALLAST_KEYS, ballast_without_tmds
 from fowtwin.model.mooring import mooring_state, mooring_system
 from fowtwin.model.radiation import era_fit, natural_periods, radiation_irf
 from fowtwin.model.wamit import read_wamit_1, read_wamit_hst
@@ -80,14 +80,7 @@ def test_option_a_values_are_the_shared_ballast_booking(deck, ds):
         tmd_mass=float(ds.tmd_mass[0]),
         positions=pos,
     )
-    for key in (
-        "PtfmMass",
-        "PtfmCMxt",
-        "PtfmCMzt",
-        "PtfmRIner",
-        "PtfmPIner",
-        "PtfmYIner",
-    ):
+    for key in BALLAST_KEYS:
         assert float(ds[f"optionA_{key}"]) == pytest.approx(
             booking[key], rel=1e-12, abs=1e-9
         )

@@ -19,7 +19,7 @@ import numpy as np
 import xarray as xr
 
 from fowtwin.forecast.dispersion import group_velocity, wavenumber
-from fowtwin.waves import ramp_weights, sea_state_train, synthesize
+from fowtwin.waves import block_layout, ramp_weights, sea_state_train, synthesize
 
 __all__ = ["component_hs", "probe_elevation", "probe_test_train"]
 
@@ -211,17 +211,12 @@ def probe_test_train(
     component by component.
     """
     L = _check_distance(distance_m)
-    lengths = np.broadcast_to(np.asarray(block_s, dtype=float), (len(sequence),))
-    starts = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
-    ends = starts + lengths
-    n = int(round(ends[-1] / dt))
-    time = np.arange(n) * dt
+    starts, _, time, spans = block_layout(block_s, len(sequence), ramp_s=ramp_s, dt=dt)
+    n = time.size
     eta = np.zeros(n)
     w_peak = np.zeros((len(sequence), n))
-    for k, name in enumerate(sequence):
+    for k, (name, (i0, i1)) in enumerate(zip(sequence, spans, strict=True)):
         spec = sea_states[name]
-        i0 = int(round(starts[k] / dt))
-        i1 = min(n, int(round((ends[k] + ramp_s) / dt)) + 1)
         comps = sea_state_train(name, spec, seed=seed, duration=dt, dt=dt, **synthesis)[
             ["component_frequency", "component_amplitude", "component_phase"]
         ]

@@ -34,6 +34,7 @@ from fowtwin.deck import read_deck, read_stc_positions
 from fowtwin.errors import DeckError
 from fowtwin.model import DOFS, HULL_INDEX
 from fowtwin.model.mass import (
+    BALLAST_KEYS,
     ballast_without_tmds,
     mass_properties,
     rigid_body_matrix,
@@ -461,17 +462,7 @@ def assemble_dataset(env, mass, hydro, moor, rad, lines, *, attrs):
         "twr_J": mass["twr_J"],
         "diff_cutoff_high": hydro["diff_cutoff_high"],
         "diff_cutoff_low": hydro["diff_cutoff_low"],
-        **{
-            f"optionA_{key}": ballast[key]
-            for key in (
-                "PtfmMass",
-                "PtfmCMxt",
-                "PtfmCMzt",
-                "PtfmRIner",
-                "PtfmPIner",
-                "PtfmYIner",
-            )
-        },
+        **{f"optionA_{key}": ballast[key] for key in BALLAST_KEYS},
     }
     for name, v in scalars.items():
         ds[name] = ((), float(v))

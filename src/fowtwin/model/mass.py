@@ -23,11 +23,24 @@ import numpy as np
 from fowtwin.errors import DeckError
 
 __all__ = [
+    "BALLAST_KEYS",
     "ballast_without_tmds",
     "mass_properties",
     "rigid_body_matrix",
     "tower_base_terms",
 ]
+
+
+#: ElastoDyn platform keys of :func:`ballast_without_tmds` stored in model.nc as
+#: ``optionA_<key>`` (the y offset of the CM stays 0 by the layout's symmetry).
+BALLAST_KEYS = (
+    "PtfmMass",
+    "PtfmCMxt",
+    "PtfmCMzt",
+    "PtfmRIner",
+    "PtfmPIner",
+    "PtfmYIner",
+)
 
 
 def _interp_fraction(frac, values, at):

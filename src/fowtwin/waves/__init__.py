@@ -46,9 +46,10 @@ from fowtwin.waves.synthesis import (
     synthesis_components,
     synthesize,
 )
-from fowtwin.waves.trains import ramp_weights, test_train
+from fowtwin.waves.trains import block_layout, ramp_weights, test_train
 
 __all__ = [
+    "block_layout",
     "band_moment",
     "convergence_dataset",
     "cutoff_frequencies",

@@ -17,9 +17,44 @@ import xarray as xr
 from fowtwin.waves.synthesis import sea_state_train
 
 __all__ = [
+    "block_layout",
     "ramp_weights",
     "test_train",
 ]
+
+
+def block_layout(block_s, n_blocks, *, ramp_s, dt):
+    """Block times and sample spans of a sea-state-varying test.
+
+    Block k starts at T_k (the cumulative block lengths) and its own train runs from sample
+    ``i0 = round(T_k / dt)`` to the end of the ramp into the next block, ``i1`` (exclusive,
+    clipped to the record).
+
+    Parameters
+    ----------
+    block_s : float or array-like
+        Block lengths. [s]
+    n_blocks : int
+        Number of blocks.
+    ramp_s : float
+        Ramp length h. [s]
+    dt : float
+        Sample step. [s]
+
+    Returns
+    -------
+    tuple
+        ``(starts [s], ends [s], time [s], spans)``, ``spans`` a list of ``(i0, i1)``.
+    """
+    lengths = np.broadcast_to(np.asarray(block_s, dtype=float), (n_blocks,))
+    starts = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
+    ends = starts + lengths
+    n = int(round(ends[-1] / dt))
+    spans = [
+        (int(round(starts[k] / dt)), min(n, int(round((ends[k] + ramp_s) / dt)) + 1))
+        for k in range(n_blocks)
+    ]
+    return starts, ends, np.arange(n) * dt, spans
 
 
 def ramp_weights(time, block_starts, ramp_s):
@@ -105,16 +140,12 @@ def test_train(
         ``sea_state``) and ``block_weight`` (sea_state, time) [-] on ``time``; ``block_start``
         and ``block_end`` [s] on ``sea_state``.
     """
-    lengths = np.broadcast_to(np.asarray(block_s, dtype=float), (len(sequence),))
-    starts = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
-    ends = starts + lengths
-    n = int(round(ends[-1] / dt))
-    time = np.arange(n) * dt
+    starts, ends, time, spans = block_layout(
+        block_s, len(sequence), ramp_s=ramp_s, dt=dt
+    )
     w = ramp_weights(time, starts, ramp_s)
-    eta = np.zeros(n)
-    for k, name in enumerate(sequence):
-        i0 = int(round(starts[k] / dt))
-        i1 = min(n, int(round((ends[k] + ramp_s) / dt)) + 1)
+    eta = np.zeros(time.size)
+    for k, (name, (i0, i1)) in enumerate(zip(sequence, spans, strict=True)):
         train = sea_state_train(
             name,
             sea_states[name],

@@ -44,7 +44,8 @@ def run_characterization_tests(
         ``engine`` and ``engine_version`` are added.
     """
     engine = surrogate_engine_attrs(model)
-    table = static_table(read_dataset(model, required=["equilibrium"]))
+    ds = read_dataset(model, required=["equilibrium"])  # read once for the three tests
+    table = static_table(ds)
     write_table(
         table,
         outputs["csv"],
@@ -52,15 +53,19 @@ def run_characterization_tests(
         provenance={**provenance["static"], **engine},
     )
     offsets = np.linspace(-offset["max_m"], offset["max_m"], offset["n"])
-    ds = mooring_offset_test(read_dataset(model), offsets, deck_dir=deck_dir)
-    write_dataset(ds, outputs["offset"], provenance={**provenance["offset"], **engine})
-    ds = free_decay_dataset(
-        model,
+    offset_ds = mooring_offset_test(ds, offsets, deck_dir=deck_dir)
+    write_dataset(
+        offset_ds, outputs["offset"], provenance={**provenance["offset"], **engine}
+    )
+    decay_ds = free_decay_dataset(
+        ds,
         heave_amplitude=free_decay["heave_m"],
         pitch_amplitude=free_decay["pitch_deg"],
         duration=free_decay["duration_s"],
         dt=free_decay["dt"],
     )
-    write_dataset(ds, outputs["decay"], provenance={**provenance["decay"], **engine})
+    write_dataset(
+        decay_ds, outputs["decay"], provenance={**provenance["decay"], **engine}
+    )
     save_figure(fig12_mooring_offset(read_dataset(outputs["offset"])), outputs["fig12"])
     save_figure(fig13_free_decay(read_dataset(outputs["decay"])), outputs["fig13"])
