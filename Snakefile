@@ -25,6 +25,7 @@ include: "workflow/rules/lookup.smk"
 include: "workflow/rules/schedule.smk"
 include: "workflow/rules/runs.smk"
 include: "workflow/rules/postpro.smk"
+include: "workflow/rules/validation.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/report.smk"
 

@@ -143,6 +143,24 @@ runs:
   fidelity: full
   dt: 0.05                   # engine step [s]
 
+# --- Validation of the surrogate against OpenFAST (issue #12) -----------------------------
+validation:
+  reference: committed       # committed: tests/data/validation runs | openfast: run them here
+  seed: 21                   # wave seed of the reference sea states [-]
+  lead_in_s: 400             # simulated from rest before the analysed record [s]
+  duration_s: 1800           # analysed record (the 28 s pitch resonance needs >= 30 min) [s]
+  dt: 0.1                    # output step of the reference runs [s]
+  sea_states: [SS1, SS2, SS3, SS4]
+  zeta: {light: 0.1, heavy: 0.8}   # TMD damping ratios (eq. 9), K tuned to each Tp (eq. 8)
+  scheduled:                 # one scheduled K/C case: K/C steps every window_s
+    sea_state: SS3
+    periods_s: [10.0, 12.8, 16.0, 28.0]
+    zeta: [0.1, 0.8, 0.3, 0.1]
+    window_s: 550
+  simplified: SS2            # fig 7: simplified vs full OpenFAST in this sea (light damping)
+  lf_cutoff_hz: 0.05         # low-frequency band: below this [Hz]
+  wave_band_hz: [0.05, 0.25] # wave band [Hz]
+
 # --- Post-processing (figs 14-18, Table 7) --------------------------------------------------
 postpro:
   dofs: [PtfmHeave, PtfmPitch, TwrBsMyt]

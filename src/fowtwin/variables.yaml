@@ -68,6 +68,17 @@ SStC3_ZQD: {units: m s-1, long_name: stroke velocity of hull TMD 3}
 SStC1_Fzi: {units: N, long_name: vertical force of hull TMD 1 on the platform}
 SStC2_Fzi: {units: N, long_name: vertical force of hull TMD 2 on the platform}
 SStC3_Fzi: {units: N, long_name: vertical force of hull TMD 3 on the platform}
+PtfmTVxi: {units: m s-1, long_name: platform surge velocity (global x)}
+PtfmTVzi: {units: m s-1, long_name: platform heave velocity (global z)}
+PtfmRVyi: {units: degree s-1, long_name: platform pitch rate (about global y)}
+B1AddFxi: {units: N, long_name: HydroDyn additional (AddBQuad/AddBLin/AddCLin) surge force on the platform}
+B1AddFzi: {units: N, long_name: HydroDyn additional (AddBQuad/AddBLin/AddCLin) heave force on the platform}
+B1AddMyi: {units: N m, long_name: HydroDyn additional (AddBQuad/AddBLin/AddCLin) pitch moment on the platform}
+B1WvsF2xi: {units: N, long_name: second-order difference-frequency wave surge force (HydroDyn)}
+B1WvsF2zi: {units: N, long_name: second-order difference-frequency wave heave force (HydroDyn)}
+B1WvsM2yi: {units: N m, long_name: second-order difference-frequency wave pitch moment (HydroDyn)}
+Wave1Elev_input: {units: m, long_name: wave elevation supplied to the engine at the platform centre (first order)}
+input_time: {units: s, long_name: time of the supplied wave elevation}
 SStC1_Fzl: {units: N, long_name: force of hull TMD 1 on the platform along its axis (StC local z)}
 SStC2_Fzl: {units: N, long_name: force of hull TMD 2 on the platform along its axis (StC local z)}
 SStC3_Fzl: {units: N, long_name: force of hull TMD 3 on the platform along its axis (StC local z)}

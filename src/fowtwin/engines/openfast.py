@@ -272,10 +272,13 @@ def simulate(case, settings):
             fidelity=case.fidelity,
             case_id=case_id,
             case_name=case.name,
+            openfast_wall_s=round(result.wall_s, 3),
+            openfast_cpu_s=round(result.cpu_s, 3),
         )
         write_dataset(ds, case_dir / _RESULT)
         stamp.update(
             wall_s=round(result.wall_s, 3),
+            cpu_s=round(result.cpu_s, 3),
             deck_s=round(t_deck, 4),
             harvest_s=round(t_harvest, 4),
         )

@@ -82,6 +82,15 @@ _CHANNEL_MODULE = {
     "PtfmPitch": "ElastoDyn",
     "PtfmYaw": "ElastoDyn",
     "TwrBsMyt": "ElastoDyn",
+    "PtfmTVxi": "ElastoDyn",
+    "PtfmTVzi": "ElastoDyn",
+    "PtfmRVyi": "ElastoDyn",
+    "B1AddFxi": "HydroDyn",
+    "B1AddFzi": "HydroDyn",
+    "B1AddMyi": "HydroDyn",
+    "B1WvsF2xi": "HydroDyn",
+    "B1WvsF2zi": "HydroDyn",
+    "B1WvsM2yi": "HydroDyn",
     **{f"SStC{n}_{q}": "ServoDyn" for n in TMDS for q in ("ZQ", "ZQD", "Fzi", "Fzl")},
 }
 
@@ -90,8 +99,23 @@ _CHANNEL_MODULE = {
 #: ``SStCn_Fzi`` also holds the projection of the local x reaction m (g sin(pitch) - a_x).
 _TMD_AXIS_CHANNELS = tuple(f"SStC{n}_Fzl" for n in TMDS)
 
-#: Extra channels written at full fidelity (the simplified model writes only CHANNELS).
-_FULL_EXTRA_CHANNELS = ("PtfmSway", "PtfmRoll", "PtfmYaw")
+#: Extra channels written at full fidelity (the simplified model writes only CHANNELS): the
+#: out-of-plane motions, and for the surrogate's validation (issue #12) the platform
+#: velocities, the AddBQuad load (``B1Add*``) and the second-order wave load (``B1Wvs*2*``).
+_FULL_EXTRA_CHANNELS = (
+    "PtfmSway",
+    "PtfmRoll",
+    "PtfmYaw",
+    "PtfmTVxi",
+    "PtfmTVzi",
+    "PtfmRVyi",
+    "B1AddFxi",
+    "B1AddFzi",
+    "B1AddMyi",
+    "B1WvsF2xi",
+    "B1WvsF2zi",
+    "B1WvsM2yi",
+)
 
 #: OutFileFmt codes (openfast-interface note §2): 1 text .out, 2 compressed .outb (16-bit),
 #: 4 uncompressed float64 .outb (channel names cut at 10 characters).
@@ -186,7 +210,7 @@ def output_channels(fidelity):
     """Channels a case of ``fidelity`` writes.
 
     CHANNELS, the TMD forces along their axes ``SStCn_Fzl``, and at full fidelity also
-    ``PtfmSway``, ``PtfmRoll`` and ``PtfmYaw``.
+    :data:`_FULL_EXTRA_CHANNELS`.
     """
     extra = _FULL_EXTRA_CHANNELS if fidelity == "full" else ()
     return CHANNELS + _TMD_AXIS_CHANNELS + extra

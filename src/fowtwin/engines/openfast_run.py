@@ -49,10 +49,12 @@ UNIT_FACTORS = {
     ("m", "m"): 1.0,
     ("m/s", "m s-1"): 1.0,
     ("deg", "degree"): 1.0,
+    ("deg/s", "degree s-1"): 1.0,
     ("kN", "N"): 1.0e3,
     ("N", "N"): 1.0,
     ("kN-m", "kN m"): 1.0,
     ("N-m", "kN m"): 1.0e-3,
+    ("N-m", "N m"): 1.0,
 }
 
 _SUCCESS = "terminated normally"
@@ -134,11 +136,14 @@ class RunResult:
         Wall-clock time of the process. [s]
     log_path : pathlib.Path
         File that holds its stdout and stderr.
+    cpu_s : float
+        CPU time (user + system) of the process. [s]
     """
 
     returncode: int
     wall_s: float
     log_path: Path
+    cpu_s: float = float("nan")
 
 
 def run_openfast(fst, *, executable, timeout_s, log_path, case_id=None):
@@ -185,17 +190,32 @@ def run_openfast(fst, *, executable, timeout_s, log_path, case_id=None):
                 case_id=case_id,
                 log_path=log_path,
             ) from err
-        try:
-            returncode = proc.wait(timeout=timeout_s)
-        except subprocess.TimeoutExpired:
+        returncode, cpu_s = _wait_with_usage(proc, start + timeout_s)
+        if returncode is None:
             _kill_group(proc)
             raise EngineError(
                 f"OpenFAST did not finish within the timeout of {timeout_s} s and was killed "
                 "(engine.openfast.timeout_s)",
                 case_id=case_id,
                 log_path=log_path,
-            ) from None
-    return RunResult(returncode, time.perf_counter() - start, log_path)
+            )
+    return RunResult(returncode, time.perf_counter() - start, log_path, cpu_s)
+
+
+def _wait_with_usage(proc, deadline, poll_s=0.2):
+    """(exit status, CPU seconds) of ``proc``, or (None, nan) at ``deadline`` (perf_counter).
+
+    ``os.wait4`` reaps the process with its own resource usage (not that of other children
+    of this process, which may run in parallel).
+    """
+    while True:
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        if pid == proc.pid:
+            proc.returncode = os.waitstatus_to_exitcode(status)
+            return proc.returncode, usage.ru_utime + usage.ru_stime
+        if time.perf_counter() >= deadline:
+            return None, float("nan")
+        time.sleep(poll_s)
 
 
 def _kill_group(proc):

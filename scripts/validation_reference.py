@@ -1,0 +1,13 @@
+"""Snakemake script: the compact OpenFAST reference of one validation case, from this run
+or from the committed copy (checked to be the configured case)."""
+
+from fowtwin.engines import case_from_dataset
+from fowtwin.io import read_dataset, write_dataset
+from fowtwin.logs import script_logger
+from fowtwin.validation import reference_for_case
+
+script_logger(snakemake.log[0])
+case = case_from_dataset(read_dataset(snakemake.input.case))
+source = snakemake.input.get("run") or snakemake.input.committed
+ref = reference_for_case(read_dataset(source), case, source=source)
+write_dataset(ref, snakemake.output.reference, provenance=snakemake.params.provenance)
