@@ -49,6 +49,12 @@ engine:
     mooring_dynamics: moordyn    # line inertia + damping from MoorDyn forced motion | none
     mooring_amplitudes: [2.0, 1.0, 1.5]  # identification amplitudes: surge m, heave m, pitch deg
     mooring_cycles: 2        # analysed cycles per identification run [-]
+    mooring_waves:           # in-wave line damping: surge/pitch identification repeated with
+      Hs: 8.1                #   the wave-frequency motion of this sea superposed [m]
+      Tp: 12.8               #   [s]
+      gamma: 2.75            #   [-]
+      cycles: 4              #   analysed cycles per in-wave run [-]
+      seed: 0                #   phase seed of the reference sea [-]
   openfast:                  # OpenFAST engine (used when name is openfast, or auto finds one)
     executable: null         # path or command; null = $FOWTWIN_OPENFAST, else `openfast` on PATH
     timeout_s: 7200          # wall-clock limit of one run [s]; the run is killed after it

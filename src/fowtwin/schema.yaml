@@ -360,6 +360,22 @@ properties:
             maximum: 20
             default: 2
             description: analysed cycles per MoorDyn identification run [-], 1 to 20
+          mooring_waves:
+            type: [object, "null"]
+            additionalProperties: false
+            default: {}
+            description: >
+              in-wave mooring-line damping (issue #12): the surge and pitch identification
+              repeated in MoorDyn with the wave-frequency hull motion of this reference sea
+              superposed (the line drag then also sees the wave-frequency fairlead motion);
+              at run time the line damping follows each record's rms fairlead velocity.
+              null = calm identification only
+            properties:
+              Hs: {type: number, exclusiveMinimum: 0, default: 8.1, description: 'reference significant wave height [m]'}
+              Tp: {type: number, exclusiveMinimum: 0, default: 12.8, description: 'reference peak period [s]'}
+              gamma: {type: number, minimum: 1, default: 2.75, description: 'reference JONSWAP peak enhancement [-]'}
+              cycles: {type: integer, minimum: 1, maximum: 20, default: 4, description: 'analysed cycles per in-wave run [-]'}
+              seed: {type: integer, minimum: 0, default: 0, description: 'phase seed of the reference sea [-]'}
       openfast:
         type: object
         additionalProperties: false
@@ -707,6 +723,93 @@ properties:
         maximum: 1
         default: 0.05
         description: engine time step (surrogate) and output step of the runs [s]
+
+  validation:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      validation of the surrogate against OpenFAST on the project's own decks (issue #12):
+      reference cases, where their OpenFAST runs come from, and the comparison bands
+    properties:
+      reference:
+        enum: [committed, openfast]
+        default: committed
+        description: >
+          committed = the compact OpenFAST runs under tests/data/validation (nothing needs
+          OpenFAST; each is checked to be the configured case); openfast = run them on the
+          user's OpenFAST (engine.openfast settings)
+      seed:
+        type: integer
+        minimum: 0
+        default: 21
+        description: wave seed of the reference sea states (eq. 1 synthesis) [-]
+      lead_in_s:
+        type: number
+        minimum: 400
+        default: 400
+        description: simulated from rest before the analysed record (>= 400 s) [s]
+      duration_s:
+        type: number
+        minimum: 1800
+        default: 1800
+        description: analysed record length after the lead-in (>= 30 min) [s]
+      dt:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
+        default: 0.1
+        description: output step of the reference runs and the surrogate's step [s]
+      sea_states:
+        type: array
+        minItems: 1
+        items: {type: string}
+        default: [SS1, SS2, SS3, SS4]
+        description: sea-state blocks run at each damping level (names of sea_states)
+      zeta:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: TMD damping ratios of the two damping levels (eq. 9), K tuned to Tp (eq. 8)
+        properties:
+          light: {type: number, minimum: 0, default: 0.1, description: 'light damping ratio [-]'}
+          heavy: {type: number, minimum: 0, default: 0.8, description: 'heavy damping ratio [-]'}
+      scheduled:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the scheduled K/C case (one sea, K/C stepping every window_s)
+        properties:
+          sea_state: {type: string, default: SS3, description: sea-state block of the case}
+          periods_s:
+            type: array
+            minItems: 2
+            items: {type: number, exclusiveMinimum: 0}
+            default: [10.0, 12.8, 16.0, 28.0]
+            description: TMD tuning period of each window (eq. 8) [s]
+          zeta:
+            type: array
+            minItems: 2
+            items: {type: number, minimum: 0}
+            default: [0.1, 0.8, 0.3, 0.1]
+            description: TMD damping ratio of each window (eq. 9) [-]
+          window_s: {type: number, exclusiveMinimum: 0, default: 550, description: 'window length [s]'}
+      simplified:
+        type: string
+        default: SS2
+        description: sea state of the simplified-fidelity case (paper fig 7, with the light damping)
+      lf_cutoff_hz:
+        type: number
+        exclusiveMinimum: 0
+        default: 0.05
+        description: upper edge of the low-frequency band (pitch resonance, slow drift) [Hz]
+      wave_band_hz:
+        type: array
+        minItems: 2
+        maxItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+        default: [0.05, 0.25]
+        description: the wave band of the band-limited std and correlation [Hz]
 
   postpro:
     type: object

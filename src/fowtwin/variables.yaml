@@ -178,6 +178,11 @@ linear_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: Hydro
 quadratic_damping: {units: "N s2 m-2; N s2 rad-2; N s2 m-1; N m s2 rad-2", long_name: HydroDyn AddBQuad}
 mooring_added_mass: {units: "kg; kg m; kg m; kg m2", long_name: mooring-line added inertia}
 mooring_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: mooring-line linear damping}
+mooring_wave_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: increment of the mooring-line damping in the reference sea over the calm value (surge and pitch)}
+mooring_wave_velocity: {units: m s-1, long_name: rms fairlead velocity of the reference sea of the in-wave line damping}
+mooring_calm_velocity: {units: m s-1, long_name: rms fairlead velocity of the calm line-damping identification}
+fairlead_position: {units: m, long_name: body-fixed position of each mooring fairlead}
+xyz: {units: "1", long_name: body-fixed axis}
 radiation_fit_error: {units: "1", long_name: max error of the radiation fit in band}
 added_mass: {units: "kg; kg m; kg m; kg m2", long_name: WAMIT added mass A(w)}
 radiation_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: WAMIT radiation damping B(w)}

@@ -487,6 +487,7 @@ def build_model(
     mooring_dynamics="moordyn",
     mooring_amplitudes=(2.0, 1.0, 1.5),
     mooring_cycles=2,
+    mooring_waves=None,
 ):
     """Build the surrogate model dataset from an OpenFAST deck.
 
@@ -513,6 +514,9 @@ def build_model(
         Forcing amplitudes of the identification: surge [m], heave [m], pitch [deg].
     mooring_cycles : int
         Analysed cycles per identification run.
+    mooring_waves : Mapping, optional
+        Reference sea and settings of the in-wave line damping (:func:`wave_line_damping`:
+        ``Hs``, ``Tp``, ``gamma``, ``cycles``, ``seed``); ``None`` = calm only.
 
     Returns
     -------
@@ -566,4 +570,105 @@ def build_model(
         "build_surge_pitch_states": int(surge_pitch_states),
         "builder_version": __version__,
     }
-    return assemble_dataset(env, mass, hydro, moor, rad, lines, attrs=attrs)
+    ds = assemble_dataset(env, mass, hydro, moor, rad, lines, attrs=attrs)
+    if mooring_waves is not None and mooring_dynamics == "moordyn":
+        ds = wave_line_damping(
+            ds, deck, amplitudes=mooring_amplitudes, **dict(mooring_waves)
+        )
+    return ds
+
+
+def wave_line_damping(
+    ds, deck, *, amplitudes, Hs, Tp, gamma, cycles=4, seed=0, n_components=400
+):
+    """Add the in-wave mooring-line damping to a model (surge and pitch; issue #12).
+
+    The calm identification (:func:`line_dynamics`) forces the fairleads harmonically in
+    still water. In waves the line drag also sees the wave-frequency fairlead motion, and
+    the drag's equivalent linear damping of the slow motion grows with the total line
+    velocity: MoorDyn driven with the model's own motion shows 3-4 times the calm pitch
+    damping in SS3. This step repeats the surge and pitch identification with the
+    first-order hull motion of a reference JONSWAP sea superposed (TMDs locked, the model's
+    own RAO, random phases of ``seed``), the background's own force subtracted
+    (:func:`fowtwin.model.mooring.identify_mooring_dynamics`), and stores the increment
+    ``mooring_wave_damping`` over the calm damping, with the reference and calm rms
+    fairlead velocities (``mooring_wave_velocity``, ``mooring_calm_velocity``) that
+    :func:`fowtwin.engines.surrogate.frequency.line_damping_in_waves` interpolates with.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        The model from :func:`assemble_dataset` (calm line dynamics).
+    deck : dict
+        :func:`fowtwin.deck.read_deck` of the deck.
+    amplitudes : (float, float, float)
+        Forcing amplitudes surge [m], heave [m], pitch [deg] (as the calm identification).
+    Hs, Tp, gamma : float
+        Reference sea [m, s, -].
+    cycles : int
+        Analysed cycles per run.
+    seed : int
+        Phase seed.
+    n_components : int
+        Sinusoids of the reference sea (random frequencies in 0.04-0.3 Hz).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``ds`` with the four new variables and a new ``model_hash``.
+    """
+    from fowtwin.engines.surrogate import rao
+    from fowtwin.model.mooring import _vessel_points, fairlead_velocity_rms
+    from fowtwin.waves import jonswap
+
+    rng = np.random.default_rng(seed)
+    edges = np.linspace(0.04, 0.3, n_components + 1)
+    f = rng.uniform(edges[:-1], edges[1:])
+    amp = np.sqrt(2 * jonswap(f, Hs, Tp, gamma) * np.diff(edges))
+    w = 2 * np.pi * f
+    q_rao, _u = rao(w, np.full(3, 1.0e6), np.zeros(3), model=ds, locked=True)
+    background = q_rao * (amp * np.exp(2j * np.pi * rng.uniform(size=f.size)))[:, None]
+    fair = _vessel_points(deck["moordyn_file"])
+    amps = np.array(amplitudes, float) * np.array([1.0, 1.0, np.pi / 180])
+    periods = ds["mooring_forcing_period"].values
+    logger.info(
+        "identifying the in-wave mooring-line damping with MoorDyn (Hs %g m, Tp %g s)",
+        Hs,
+        Tp,
+    )
+    ident = identify_mooring_dynamics(
+        deck["moordyn_file"],
+        q0=ds["equilibrium"].values,
+        k_static=ds["mooring_stiffness"].values,
+        periods=periods,
+        amplitudes=amps,
+        cycles=cycles,
+        background=(w, background),
+        dofs=(0, 2),
+    )
+    vel = 1j * w[:, None] * background
+    s_ref = fairlead_velocity_rms(fair, 0.5 * np.einsum("ki,kj->ij", vel, vel.conj()).real)
+    # the calm identification's own velocity scale: its pitch forcing (the largest)
+    v_c = np.zeros((3, 3))
+    v_c[2, 2] = 0.5 * (amps[2] * 2 * np.pi / periods[2]) ** 2
+    s_calm = fairlead_velocity_rms(fair, v_c)
+    calm = ds["mooring_damping"].values
+    sp = np.ix_([0, 2], [0, 2])
+    increment = np.zeros((3, 3))
+    increment[sp] = ident["damping"][sp] - calm[sp]
+    out = ds.copy()
+    mat = ("dof", "dof2")
+    out["mooring_wave_damping"] = (mat, increment)
+    out["mooring_wave_velocity"] = ((), float(s_ref))
+    out["mooring_calm_velocity"] = ((), float(s_calm))
+    out["fairlead_position"] = (("line", "xyz"), fair)
+    out = out.assign_coords(xyz=["x", "y", "z"])
+    out.attrs["mooring_waves_source"] = (
+        f"MoorDyn forced surge/pitch at {periods[0]:.2f} s with the first-order motion of "
+        f"JONSWAP Hs {Hs} m, Tp {Tp} s, gamma {gamma} superposed (seed {seed}), {cycles} "
+        "cycles, background force subtracted"
+    )
+    for key, value in dict(Hs=Hs, Tp=Tp, gamma=gamma, cycles=cycles, seed=seed).items():
+        out.attrs[f"build_mooring_waves_{key}"] = value
+    out.attrs["model_hash"] = model_hash(out)
+    return out

@@ -29,7 +29,10 @@ from fowtwin.errors import DeckError
 from fowtwin.model import HULL_INDEX
 
 __all__ = [
+    "background_motion",
+    "fairlead_jacobian",
     "fairlead_tensions",
+    "fairlead_velocity_rms",
     "identify_mooring_dynamics",
     "mooring_state",
     "mooring_stiffness",
@@ -171,7 +174,16 @@ def _vessel_points(moordyn_file):
 
 
 def identify_mooring_dynamics(
-    moordyn_file, *, q0, k_static, periods, amplitudes, cycles=3, dt=0.05
+    moordyn_file,
+    *,
+    q0,
+    k_static,
+    periods,
+    amplitudes,
+    cycles=3,
+    dt=0.05,
+    background=None,
+    dofs=(0, 1, 2),
 ):
     """Mooring-line inertia and damping from forced harmonic fairlead motion in MoorDyn.
 
@@ -195,12 +207,22 @@ def identify_mooring_dynamics(
         Analysed cycles per run.
     dt : float
         Coupling step [s] (MoorDyn sub-steps with its own dtM).
+    background : (array (k,), array (k, 3) complex), optional
+        Wave-frequency hull motion superposed on every run, ``q_b(t) = Re sum_k A_k
+        exp(i w_k t)`` (frequencies [rad s-1], complex amplitudes [m, m, rad]): the
+        identification then gives the line damping *in waves*, where the line drag sees the
+        wave-frequency fairlead motion too (:func:`wave_line_damping`). The background is
+        uncorrelated with the harmonic forcing, so the fit still isolates the response at
+        the forcing frequency.
+    dofs : sequence of int
+        Hull DOFs forced (0 surge, 1 heave, 2 pitch); the columns of the others are zero.
 
     Returns
     -------
     dict
-        ``added_mass`` and ``damping`` (3, 3, symmetrised) [SI], ``residual`` (3,) (rms of the
-        fit residual over the force amplitude of the forced DOF) [-].
+        ``added_mass`` and ``damping`` (3, 3, symmetrised over the forced DOFs) [SI],
+        ``residual`` (3,) (rms of the fit residual over the force amplitude of the forced
+        DOF) [-].
     """
     import shutil
     import tempfile
@@ -208,13 +230,36 @@ def identify_mooring_dynamics(
     import moordyn
 
     fair = _vessel_points(moordyn_file)
+    bg_force = {}
+
+    def q0_t(t):
+        return np.tile(np.asarray(q0, float), (t.size, 1))
+
+    def ramped_background(t):
+        if background is None:
+            zero = np.zeros((t.size, 3))
+            return zero, zero
+        period = float(max(periods[j] for j in dofs))
+        ramp = np.where(t < period, 0.5 * (1 - np.cos(np.pi * t / period)), 1.0)
+        dramp = np.where(
+            t < period, 0.5 * np.pi / period * np.sin(np.pi * t / period), 0.0
+        )
+        q_b, v_b = background_motion(*background, t)
+        return ramp[:, None] * q_b, ramp[:, None] * v_b + dramp[:, None] * q_b
+
+    def bg_q(t):
+        return ramped_background(t)[0]
+
+    def bg_v(t):
+        return ramped_background(t)[1]
+
     added = np.zeros((3, 3))
     damp = np.zeros((3, 3))
     resid = np.zeros(3)
     with tempfile.TemporaryDirectory(prefix="fowtwin-moordyn-") as tmp:
         inp = Path(tmp) / "mooring.dat"
         shutil.copy(moordyn_file, inp)
-        for j in range(3):
+        for j in dofs:
             w = 2 * np.pi / float(periods[j])
             amp = float(amplitudes[j])
             t = np.arange(0.0, (cycles + 1) * float(periods[j]) + dt / 2, dt)
@@ -231,7 +276,16 @@ def identify_mooring_dynamics(
             v = np.zeros((t.size, 3))
             q[:, j] += amp * ramp * s
             v[:, j] = amp * (ramp * w * c + dramp * s)
-            force = _run_moordyn(moordyn, inp, fair, q, v, t, dt)
+            force = _run_moordyn(moordyn, inp, fair, q + bg_q(t), v + bg_v(t), t, dt)
+            if background is not None:
+                # the background alone on the same grid, subtracted: what remains is the
+                # response to the harmonic forcing in the presence of the background
+                key = t.size
+                if key not in bg_force:
+                    bg_force[key] = _run_moordyn(
+                        moordyn, inp, fair, q0_t(t) + bg_q(t), bg_v(t), t, dt
+                    )
+                force = force - bg_force[key]
             sel = t >= periods[j] - 1e-9
             basis = np.stack([np.ones(sel.sum()), s[sel], c[sel]], axis=1)
             coef, *_ = np.linalg.lstsq(basis, force[sel], rcond=None)
@@ -241,11 +295,79 @@ def identify_mooring_dynamics(
             damp[:, j] = -b / (w * amp)
             scale = np.hypot(a[j], b[j])
             resid[j] = float(np.sqrt(np.mean((force[sel, j] - fit[:, j]) ** 2)) / scale)
+    forced = np.zeros((3, 3), bool)
+    forced[np.ix_(list(dofs), list(dofs))] = True
     return {
-        "added_mass": 0.5 * (added + added.T),
-        "damping": 0.5 * (damp + damp.T),
+        "added_mass": np.where(forced, 0.5 * (added + added.T), 0.0),
+        "damping": np.where(forced, 0.5 * (damp + damp.T), 0.0),
         "residual": resid,
     }
+
+
+def background_motion(omega, amplitude, t):
+    """Hull motion and velocity ``Re sum_k A_k exp(i w_k t)`` on times ``t``.
+
+    Parameters
+    ----------
+    omega : array (k,)
+        Frequencies [rad s-1].
+    amplitude : array (k, 3) complex
+        Complex amplitudes of surge [m], heave [m], pitch [rad].
+    t : array (n,)
+        Times [s].
+
+    Returns
+    -------
+    (q, v) : arrays (n, 3)
+        Displacements [m, m, rad] and velocities [m s-1, m s-1, rad s-1].
+    """
+    phase = np.exp(1j * np.outer(t, omega))  # (n, k)
+    q = (phase @ amplitude).real
+    v = (phase @ (1j * omega[:, None] * amplitude)).real
+    return q, v
+
+
+def fairlead_jacobian(fairleads):
+    """Fairlead displacement per hull DOF, (n_fair, 2, 3): rows horizontal x and vertical z
+    of each fairlead, columns surge [m], heave [m], pitch [rad] (small rotations).
+
+    Parameters
+    ----------
+    fairleads : array (n_fair, 3)
+        Body-fixed fairlead positions (x, y, z) [m].
+    """
+    fair = np.asarray(fairleads, float)
+    jac = np.zeros((fair.shape[0], 2, 3))
+    jac[:, 0, 0] = 1.0
+    jac[:, 0, 2] = fair[:, 2]
+    jac[:, 1, 1] = 1.0
+    jac[:, 1, 2] = -fair[:, 0]
+    return jac
+
+
+def fairlead_velocity_rms(fairleads, covariance):
+    """RMS fairlead velocity ``s``: sqrt of the mean over fairleads of the variance of the
+    fairlead velocity (x and z), from the hull velocity covariance.
+
+    ``s^2 = (1/n) sum_i trace(J_i Sigma_v J_i^T)`` with ``J_i`` of :func:`fairlead_jacobian`.
+    It is the velocity scale of the line drag's linearisation in waves (see
+    :func:`wave_line_damping`).
+
+    Parameters
+    ----------
+    fairleads : array (n_fair, 3)
+        Body-fixed fairlead positions [m].
+    covariance : array (..., 3, 3)
+        Covariance of the hull velocities (surge, heave, pitch) [m2 s-2, m2 s-2 rad-1 ...].
+
+    Returns
+    -------
+    numpy.ndarray, shape (...)
+        s [m s-1].
+    """
+    jac = fairlead_jacobian(fairleads)
+    var = np.einsum("fad,...de,fae->...", jac, np.asarray(covariance), jac)
+    return np.sqrt(np.maximum(var, 0.0) / jac.shape[0])
 
 
 def _run_moordyn(moordyn, inp, fair, q, v, t, dt):

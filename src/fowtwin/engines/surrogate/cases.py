@@ -20,7 +20,7 @@ from fowtwin.engines.surrogate.forces import _fine_n, _forces_on_grid
 from fowtwin.engines.surrogate.frequency import (
     _solve_fd,
     band_drag,
-    drag_matrix,
+    equivalent_damping,
     record_band,
 )
 from fowtwin.engines.surrogate.modal import Intervals, Systems, run_intervals
@@ -170,7 +170,7 @@ def _windowed_drag(m, rec, band, iv, window):
     w_len = max(1, int(round(window / rec.dt)))
     w_starts = np.arange(0, rec.n_steps, w_len)
     b_win = np.stack(
-        [drag_matrix(m, vel[:, i : i + w_len].std(axis=1)) for i in w_starts]
+        [equivalent_damping(m, np.cov(vel[:, i : i + w_len], bias=True)) for i in w_starts]
     )
     cuts = np.union1d(iv.starts[iv.lengths > 0], w_starts)
     sched_idx = np.searchsorted(iv.starts, cuts, side="right") - 1

@@ -24,7 +24,16 @@ import numpy as np
 from fowtwin.engines.surrogate.forces import _spectrum_cached
 from fowtwin.engines.surrogate.model import N_HULL, N_TMD, load_model
 
-__all__ = ["DRAG_GAIN", "Band", "band_drag", "drag_matrix", "rao", "record_band"]
+__all__ = [
+    "DRAG_GAIN",
+    "Band",
+    "band_drag",
+    "drag_matrix",
+    "equivalent_damping",
+    "line_damping_in_waves",
+    "rao",
+    "record_band",
+]
 
 
 def _base_impedance(m, w):
@@ -108,28 +117,37 @@ def _linearise_drag(
        ``B_eq = sqrt(8/pi) sigma_v BQ``.)
     """
     p = stiffness.shape[0]
-    if not np.any(m.bquad):
+    if not np.any(m.bquad) and m.line_wave_damping is None:
         return np.zeros((p, 3, 3)), np.zeros((p, 3))
     z_base, _r = _hull_impedance(m, w, stiffness, damping, np.zeros((p, 3, 3)), locked)
     f = np.broadcast_to(spec, z_base.shape[:2] + (3,))
     iw = 1j * w[None, :, None, None]
+    cov = np.zeros((p, 3, 3))
     sigma = np.zeros((p, 3))
     step = np.full((p, 3), np.inf)
     active = np.arange(p)
     for it in range(n_iter):
-        b_eq = drag_matrix(m, sigma[active])
+        b_eq = equivalent_damping(m, cov[active])
         q = _solve3(z_base[active] + iw * b_eq[:, None, :, :], f[active])
-        s_new = np.sqrt(2.0 * np.sum(np.abs(w[None, :, None] * q) ** 2, axis=1)) / n
+        v = 1j * w[None, :, None] * q
+        c_new = 2.0 * np.einsum("pki,pkj->pij", v, v.conj()).real / n**2
+        s_new = np.sqrt(np.diagonal(c_new, axis1=1, axis2=2))
         new_step = s_new - sigma[active]
         grow = np.abs(new_step) > np.abs(step[active])
-        upd = np.where(grow & (it > 0), np.sqrt(sigma[active] * s_new), s_new)
+        relax = (grow & (it > 0)).any(axis=1)
         done = np.all(np.abs(new_step) <= rtol * np.maximum(s_new, 1e-12), axis=1)
-        sigma[active] = upd
+        # a set whose correction grows is relaxed (geometric mean of the covariances)
+        cov[active] = np.where(
+            relax[:, None, None],
+            np.sign(c_new) * np.sqrt(np.abs(cov[active] * c_new)),
+            c_new,
+        )
+        sigma[active] = np.sqrt(np.diagonal(cov[active], axis1=1, axis2=2))
         step[active] = new_step
         active = active[~done]
         if active.size == 0:
             break
-    return drag_matrix(m, sigma), sigma
+    return equivalent_damping(m, cov), sigma
 
 
 def rao(omega, stiffness, damping, *, model, drag_damping=None, locked=False):
@@ -173,6 +191,57 @@ def rao(omega, stiffness, damping, *, model, drag_damping=None, locked=False):
 #: Gain of the stochastic linearisation of a quadratic damper for a Gaussian velocity:
 #: ``E[v |v|] -> sqrt(8/pi) sigma_v v``.
 DRAG_GAIN = np.sqrt(8.0 / np.pi)
+
+
+def line_damping_in_waves(m, covariance):
+    """Mooring-line damping added by the waves' fairlead motion (3x3 per set) [SI].
+
+    The line drag is quadratic in the line's velocity relative to the water; its
+    equivalent linear damping for the slow motion grows with the total rms velocity of the
+    line, which in waves is dominated by the wave-frequency fairlead motion. With
+    ``s`` the rms fairlead velocity (:func:`fowtwin.model.mooring.fairlead_velocity_rms`),
+    ``s_c`` that of the calm identification's own forcing and ``s_ref`` that of the
+    in-wave identification (both MoorDyn, :func:`fowtwin.model.build.line_dynamics`)::
+
+        B_lines(s) = B_calm + dB_ref * (sqrt(s^2 + s_c^2) - s_c) / (sqrt(s_ref^2 + s_c^2) - s_c)
+
+    exact at s = 0 and s = s_ref, and shaped between as the Gaussian linearisation of a
+    quadratic damper, ``~ sqrt(sigma_slow^2 + sigma_wave^2)`` [1]_.
+
+    Parameters
+    ----------
+    m : SurrogateModel
+    covariance : numpy.ndarray, shape (..., 3, 3)
+        Covariance of the hull velocities (surge, heave, pitch). [SI]
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        The increment over the calm line damping (zero without in-wave identification).
+
+    References
+    ----------
+    .. [1] Roberts, J. B. and Spanos, P. D. (2003). Random Vibration and Statistical
+       Linearization. Dover.
+    """
+    from fowtwin.model.mooring import fairlead_velocity_rms
+
+    cov = np.asarray(covariance, float)
+    if m.line_wave_damping is None:
+        return np.zeros(cov.shape)
+    d_ref, s_ref, s_c, fair = m.line_wave_damping
+    s = fairlead_velocity_rms(fair, cov)
+    shape = (np.sqrt(s**2 + s_c**2) - s_c) / (np.sqrt(s_ref**2 + s_c**2) - s_c)
+    return shape[..., None, None] * d_ref
+
+
+def equivalent_damping(m, covariance):
+    """Amplitude-dependent damping of the hull at a velocity covariance (..., 3, 3) [SI]:
+    AddBQuad drag (:func:`drag_matrix`) plus the in-wave line damping
+    (:func:`line_damping_in_waves`)."""
+    cov = np.asarray(covariance, float)
+    sigma = np.sqrt(np.maximum(np.diagonal(cov, axis1=-2, axis2=-1), 0.0))
+    return drag_matrix(m, sigma) + line_damping_in_waves(m, cov)
 
 
 def drag_matrix(m, sigma):

@@ -133,6 +133,20 @@ class SurrogateModel:
         return self._v("quadratic_damping")
 
     @cached_property
+    def line_wave_damping(self):
+        """In-wave mooring-line damping: (increment (3x3) at the reference fairlead velocity,
+        reference velocity s_ref [m s-1], calm velocity scale s_c [m s-1], fairleads (n, 3)
+        [m]); ``None`` for a model built without it (quasi-static or calm-only lines)."""
+        if "mooring_wave_damping" not in self.ds:
+            return None
+        return (
+            self._v("mooring_wave_damping"),
+            float(self.ds["mooring_wave_velocity"]),
+            float(self.ds["mooring_calm_velocity"]),
+            self._v("fairlead_position"),
+        )
+
+    @cached_property
     def radiation(self):
         return self._v("radiation_A"), self._v("radiation_B"), self._v("radiation_C")
 
