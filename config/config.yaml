@@ -49,6 +49,7 @@ engine:
     mooring_dynamics: moordyn    # line inertia + damping from MoorDyn forced motion | none
     mooring_amplitudes: [2.0, 1.0, 1.5]  # identification amplitudes: surge m, heave m, pitch deg
     mooring_cycles: 2        # analysed cycles per identification run [-]
+    tower_flexibility: quasi_static   # ElastoDyn tower FA mode 1 condensed (Guyan) | rigid
     mooring_waves:           # in-wave line damping: surge/pitch identification repeated with
       Hs: 8.1                #   the wave-frequency motion of this sea superposed [m]
       Tp: 12.8               #   [s]

@@ -216,12 +216,58 @@ def test_model_hash_is_stable(ds):
 OPENFAST_MOORDYN_PERIODS = {"heave": 20.63, "pitch": 28.51}
 
 
+def _rigid_tower_periods(ds, *, lines=True):
+    """Locked natural periods of a model with its tower correction taken out (rigid)."""
+    mass = ds.mass_matrix.values + (ds.mooring_added_mass.values if lines else 0.0)
+    return natural_periods(
+        mass,
+        ds.restoring_stiffness.values,
+        ds.wamit_omega.values,
+        ds.added_mass.values,
+    )
+
+
 def test_moordyn_line_dynamics_reproduce_openfast_periods(ds):
+    # the reference was a rigid-tower OpenFAST run: compare the rigid-tower periods
     assert ds.attrs["build_mooring_dynamics"] == "moordyn"
+    rigid = dict(zip(("surge", "heave", "pitch"), _rigid_tower_periods(ds), strict=True))
     for dof, ref in OPENFAST_MOORDYN_PERIODS.items():
-        got = float(ds.natural_period_locked.sel(dof=dof))
+        got = rigid[dof]
         assert got == pytest.approx(ref, rel=0.005), dof
-        assert got > float(ds.natural_period_quasistatic.sel(dof=dof))
+        assert float(ds.natural_period_locked.sel(dof=dof)) >= got * (1 - 1e-5), dof
     m_add, b_add = ds.mooring_added_mass.values, ds.mooring_damping.values
     assert np.all(np.diag(m_add) > 0) and np.all(np.diag(b_add) > 0)
     assert np.all(ds.mooring_fit_residual.values < 0.25)
+
+
+#: The first tower fore-aft mode of the deck from an independent implementation (the
+#: surrogate-design note §7: ElastoDyn mode shape, 20 tower elements, RNA point masses).
+NOTE_TOWER_MODE = {
+    "m_qq": 1.253e6,  # modal mass [kg]
+    "k_elastic": 6.18e6,  # int EI phi''^2 [N m-1]
+    "S_q": 1.595e8,  # tower-base moment per tower-top acceleration [kg m]
+    "G_q": 1.237e7,  # tower-base gravity moment per tower-top deflection [N]
+}
+
+
+def test_tower_mode_terms_match_the_independent_derivation(deck):
+    from fowtwin.model.mass import mass_properties, tower_fore_aft_mode
+
+    props = mass_properties(deck["elastodyn"], deck["tower"], deck["blade"])
+    mode = tower_fore_aft_mode(deck["elastodyn"], deck["tower"], props, g=9.81)
+    for key, ref in NOTE_TOWER_MODE.items():
+        assert mode[key] == pytest.approx(ref, rel=0.005), key
+    # P-delta softening -1.12e5 N/m; fixed-base frequency 0.350 Hz
+    assert mode["k_qq"] - mode["k_elastic"] == pytest.approx(-1.12e5, rel=0.02)
+    assert mode["frequency_fixed"] == pytest.approx(0.350, abs=0.002)
+
+
+def test_condensed_tower_lengthens_the_pitch_period_as_the_4dof_model(ds):
+    """Quasi-static mooring: rigid 28.22 s, with the tower FA mode as a 4th DOF 28.61 s
+    (note §5); the Guyan condensation drops only the O(w^4) inertia term (~0.2 %)."""
+    assert ds.attrs["build_tower_flexibility"] == "quasi_static"
+    rigid = _rigid_tower_periods(ds, lines=False)
+    flex = ds.natural_period_quasistatic.values
+    assert rigid[2] == pytest.approx(28.22, rel=0.003)
+    assert flex[2] == pytest.approx(28.61, rel=0.005)
+    assert flex[1] == pytest.approx(rigid[1], rel=0.002)  # heave: tower barely couples

@@ -21,9 +21,11 @@ def model():
 
 @pytest.fixture(scope="module")
 def linear_model():
-    """The model without quadratic drag (exactly linear, for transfer-function checks)."""
+    """The model without its amplitude-dependent damping (AddBQuad drag, in-wave line
+    damping): exactly linear, for transfer-function checks."""
     ds = built_model().copy(deep=True)
     ds["quadratic_damping"][:] = 0.0
+    ds["mooring_wave_damping"][:] = 0.0
     ds.attrs["model_hash"] = ds.attrs["model_hash"] + "-nodrag"
     return sg.load_model(ds)
 

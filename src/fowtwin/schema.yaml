@@ -360,6 +360,12 @@ properties:
             maximum: 20
             default: 2
             description: analysed cycles per MoorDyn identification run [-], 1 to 20
+          tower_flexibility:
+            enum: [quasi_static, rigid]
+            default: quasi_static
+            description: >
+              the first tower fore-aft mode of ElastoDyn condensed quasi-statically into the
+              hull DOFs (Guyan): longer pitch period, tower sag in TwrBsMyt; or a rigid tower
           mooring_waves:
             type: [object, "null"]
             additionalProperties: false

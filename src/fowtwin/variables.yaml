@@ -178,6 +178,12 @@ linear_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: Hydro
 quadratic_damping: {units: "N s2 m-2; N s2 rad-2; N s2 m-1; N m s2 rad-2", long_name: HydroDyn AddBQuad}
 mooring_added_mass: {units: "kg; kg m; kg m; kg m2", long_name: mooring-line added inertia}
 mooring_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: mooring-line linear damping}
+tower_mass_correction: {units: "kg; kg m; kg m; kg m2", long_name: hull mass added by the quasi-statically condensed tower fore-aft mode}
+tower_stiffness_correction: {units: "N m-1; N rad-1; N; N m rad-1", long_name: hull stiffness added by the condensed tower mode (gravity of the tilted tower)}
+tower_deflection: {units: "m m-1; m rad-1", long_name: quasi-static tower-top fore-aft deflection per unit hull DOF}
+twr_Sq: {units: kg m, long_name: tower-base moment per tower-top acceleration of the tower mode}
+twr_Gq: {units: N, long_name: tower-base gravity moment per tower-top deflection}
+tower_frequency_fixed_base: {units: Hz, long_name: fixed-base frequency of the first tower fore-aft mode}
 mooring_wave_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: increment of the mooring-line damping in the reference sea over the calm value (surge and pitch)}
 mooring_wave_velocity: {units: m s-1, long_name: rms fairlead velocity of the reference sea of the in-wave line damping}
 mooring_calm_velocity: {units: m s-1, long_name: rms fairlead velocity of the calm line-damping identification}

@@ -10,6 +10,7 @@ VALIDATION_KEYS = ["validation", "sea_states", "tmd.mass", *SYNTHESIS_KEYS]
 
 localrules:
     validation,
+    validation_compare,
 
 
 rule validation_case:
@@ -80,6 +81,42 @@ else:
             "../../scripts/validation_reference.py"
 
 
+rule validation_surrogate:
+    input:
+        reference="results/validation/reference/{vcase}.nc",
+        model="results/model/surrogate.nc",
+    output:
+        run="results/validation/surrogate/{vcase}.nc",
+    log:
+        "logs/validation/validation_surrogate/{vcase}.log",
+    params:
+        tmd_mass=config["tmd"]["mass"],
+        provenance=prov(*VALIDATION_KEYS),
+    script:
+        "../../scripts/validation_surrogate.py"
+
+
+rule validation_compare:
+    input:
+        references=expand(
+            "results/validation/reference/{vcase}.nc", vcase=VALIDATION_CASES
+        ),
+        runs=expand("results/validation/surrogate/{vcase}.nc", vcase=VALIDATION_CASES),
+    output:
+        table="results/tables/validation_surrogate_openfast.csv",
+        md="results/tables/validation_surrogate_openfast.md",
+        psd="results/figures/validation_psd.png",
+        fig07="results/figures/fig07_simplified_vs_full.png",
+    log:
+        "logs/validation/validation_compare.log",
+    params:
+        cases=VALIDATION_CASES,
+        validation=config["validation"],
+        provenance=prov(*VALIDATION_KEYS),
+    script:
+        "../../scripts/validation_compare.py"
+
+
 rule validation:
     input:
-        expand("results/validation/reference/{vcase}.nc", vcase=VALIDATION_CASES),
+        rules.validation_compare.output,

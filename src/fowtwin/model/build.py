@@ -39,6 +39,8 @@ from fowtwin.model.mass import (
     mass_properties,
     rigid_body_matrix,
     tower_base_terms,
+    tower_fore_aft_mode,
+    tower_guyan,
 )
 from fowtwin.model.mooring import (
     identify_mooring_dynamics,
@@ -304,7 +306,48 @@ def radiation_fit(hydro, *, dt, tmax, heave_states, surge_pitch_states):
     return {"A": a_r, "B": b_r, "C": c_r, "error": fit_err}
 
 
-def line_dynamics(deck, mass, hydro, moor, *, mode, amplitudes, cycles):
+def tower_condensation(deck, env, mass, *, mode):
+    """The first tower fore-aft mode condensed into the hull DOFs, or a rigid tower.
+
+    Parameters
+    ----------
+    deck, env, mass : dict
+        Results of the earlier steps.
+    mode : {"quasi_static", "rigid"}
+        ``quasi_static``: ElastoDyn's mode 1 (:func:`fowtwin.model.mass.tower_fore_aft_mode`)
+        condensed quasi-statically (:func:`fowtwin.model.mass.tower_guyan`); ``rigid``: none.
+
+    Returns
+    -------
+    dict
+        ``dM``, ``dK`` (3, 3), ``t`` (3,), ``S_q`` [kg m], ``G_q`` [N], ``frequency_fixed``
+        [Hz] (nan when rigid).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``mode``.
+    """
+    if mode == "rigid":
+        zero = np.zeros((3, 3))
+        return {
+            "dM": zero,
+            "dK": zero,
+            "t": np.zeros(3),
+            "S_q": 0.0,
+            "G_q": 0.0,
+            "frequency_fixed": float("nan"),
+        }
+    if mode != "quasi_static":
+        raise ValueError(
+            f"tower_flexibility must be 'quasi_static' or 'rigid', got {mode!r}"
+        )
+    props = mass_properties(deck["elastodyn"], deck["tower"], deck["blade"])
+    tm = tower_fore_aft_mode(deck["elastodyn"], deck["tower"], props, g=env["g"])
+    return {**tower_guyan(tm), **{k: tm[k] for k in ("S_q", "G_q", "frequency_fixed")}}
+
+
+def line_dynamics(deck, mass, hydro, moor, *, mode, amplitudes, cycles, tower=None):
     """Mooring-line inertia and damping and the natural periods with and without them.
 
     Parameters
@@ -318,6 +361,8 @@ def line_dynamics(deck, mass, hydro, moor, *, mode, amplitudes, cycles):
         Forcing amplitudes surge [m], heave [m], pitch [deg].
     cycles : int
         Analysed cycles per identification run.
+    tower : dict, optional
+        :func:`tower_condensation` (its condensed mass and stiffness enter the periods).
 
     Returns
     -------
@@ -331,6 +376,8 @@ def line_dynamics(deck, mass, hydro, moor, *, mode, amplitudes, cycles):
         For an unknown ``mode``.
     """
     m_rb, k_hull = mass["mass_matrix"], moor["k_hull"]
+    if tower is not None:
+        m_rb, k_hull = m_rb + tower["dM"], k_hull + tower["dK"]
     periods_qs = natural_periods(m_rb, k_hull, hydro["omega"], hydro["a_w"])
     if mode == "moordyn":
         amps = np.array(amplitudes, float) * np.array([1.0, 1.0, np.pi / 180])
@@ -373,7 +420,7 @@ def line_dynamics(deck, mass, hydro, moor, *, mode, amplitudes, cycles):
     }
 
 
-def assemble_dataset(env, mass, hydro, moor, rad, lines, *, attrs):
+def assemble_dataset(env, mass, hydro, moor, rad, lines, tower, *, attrs):
     """The model dataset from the step results (values only; attributes from the registry).
 
     Parameters
@@ -382,6 +429,8 @@ def assemble_dataset(env, mass, hydro, moor, rad, lines, *, attrs):
         Results of :func:`deck_environment`, :func:`mass_and_ballast`,
         :func:`hydrodynamics`, :func:`mooring_and_equilibrium`, :func:`radiation_fit` and
         :func:`line_dynamics`.
+    tower : dict
+        :func:`tower_condensation`.
     attrs : Mapping
         Global attributes (the build description); ``model_hash`` is added.
 
@@ -403,6 +452,8 @@ def assemble_dataset(env, mass, hydro, moor, rad, lines, *, attrs):
         "quadratic_damping": hydro["bquad"],
         "mooring_added_mass": lines["added_mass"],
         "mooring_damping": lines["damping"],
+        "tower_mass_correction": tower["dM"],
+        "tower_stiffness_correction": tower["dK"],
         "radiation_fit_error": rad["error"],
     }
     exc, qtf, pos = hydro["exc"], hydro["qtf"], mass["tmd_positions"]
@@ -423,6 +474,7 @@ def assemble_dataset(env, mass, hydro, moor, rad, lines, *, attrs):
         "mooring_fit_residual": ("dof", lines["residual"]),
         "mooring_forcing_period": ("dof", lines["forcing"]),
         "natural_period_locked": ("dof", lines["periods_locked"]),
+        "tower_deflection": ("dof", tower["t"]),
         "tmd_x": ("tmd", pos[:, 0]),
         "tmd_y": ("tmd", pos[:, 1]),
         "tmd_z": ("tmd", pos[:, 2]),
@@ -460,6 +512,9 @@ def assemble_dataset(env, mass, hydro, moor, rad, lines, *, attrs):
         "twr_S": mass["twr_S"],
         "twr_Sx": mass["twr_Sx"],
         "twr_J": mass["twr_J"],
+        "twr_Sq": tower["S_q"],
+        "twr_Gq": tower["G_q"],
+        "tower_frequency_fixed_base": tower["frequency_fixed"],
         "diff_cutoff_high": hydro["diff_cutoff_high"],
         "diff_cutoff_low": hydro["diff_cutoff_low"],
         **{f"optionA_{key}": ballast[key] for key in BALLAST_KEYS},
@@ -488,6 +543,7 @@ def build_model(
     mooring_amplitudes=(2.0, 1.0, 1.5),
     mooring_cycles=2,
     mooring_waves=None,
+    tower_flexibility="rigid",
 ):
     """Build the surrogate model dataset from an OpenFAST deck.
 
@@ -517,6 +573,8 @@ def build_model(
     mooring_waves : Mapping, optional
         Reference sea and settings of the in-wave line damping (:func:`wave_line_damping`:
         ``Hs``, ``Tp``, ``gamma``, ``cycles``, ``seed``); ``None`` = calm only.
+    tower_flexibility : {"rigid", "quasi_static"}
+        The first tower fore-aft mode condensed into the hull (:func:`tower_condensation`).
 
     Returns
     -------
@@ -542,6 +600,7 @@ def build_model(
         heave_states=heave_states,
         surge_pitch_states=surge_pitch_states,
     )
+    tower = tower_condensation(deck, env, mass, mode=tower_flexibility)
     lines = line_dynamics(
         deck,
         mass,
@@ -550,6 +609,7 @@ def build_model(
         mode=mooring_dynamics,
         amplitudes=mooring_amplitudes,
         cycles=mooring_cycles,
+        tower=tower,
     )
     attrs = {
         "title": "fowtwin surrogate model (surge, heave, pitch + three vertical hull TMDs)",
@@ -564,13 +624,14 @@ def build_model(
         "mooring_dynamics_source": lines["source"],
         "build_mooring_dynamics": str(mooring_dynamics),
         "build_mooring_cycles": int(mooring_cycles),
+        "build_tower_flexibility": str(tower_flexibility),
         "build_radiation_dt": float(radiation_dt),
         "build_radiation_tmax": float(radiation_tmax),
         "build_heave_states": int(heave_states),
         "build_surge_pitch_states": int(surge_pitch_states),
         "builder_version": __version__,
     }
-    ds = assemble_dataset(env, mass, hydro, moor, rad, lines, attrs=attrs)
+    ds = assemble_dataset(env, mass, hydro, moor, rad, lines, tower, attrs=attrs)
     if mooring_waves is not None and mooring_dynamics == "moordyn":
         ds = wave_line_damping(
             ds, deck, amplitudes=mooring_amplitudes, **dict(mooring_waves)
@@ -647,7 +708,9 @@ def wave_line_damping(
         dofs=(0, 2),
     )
     vel = 1j * w[:, None] * background
-    s_ref = fairlead_velocity_rms(fair, 0.5 * np.einsum("ki,kj->ij", vel, vel.conj()).real)
+    s_ref = fairlead_velocity_rms(
+        fair, 0.5 * np.einsum("ki,kj->ij", vel, vel.conj()).real
+    )
     # the calm identification's own velocity scale: its pitch forcing (the largest)
     v_c = np.zeros((3, 3))
     v_c[2, 2] = 0.5 * (amps[2] * 2 * np.pi / periods[2]) ** 2

@@ -126,6 +126,8 @@ def mass_properties(ed, tower, blade):
     m = np.concatenate(pts_m)
     return {
         "parts": parts,
+        # index ranges of the tower elements and of the rotor-nacelle assembly in points
+        "groups": {"tower": (1, 1 + n_t), "rna": (1 + n_t, m.size)},
         "points": {"m": m, "x": np.concatenate(pts_x), "z": np.concatenate(pts_z)},
         "platform_inertia": float(ed["PtfmPIner"]),
         "platform_roll_inertia": float(ed["PtfmRIner"]),
@@ -266,3 +268,112 @@ def ballast_without_tmds(
                 f"terms, base {base}); only layouts symmetric about the CM are supported"
             )
     return out
+
+
+def tower_fore_aft_mode(ed, tower, props, *, g):
+    """Generalised terms of ElastoDyn's first tower fore-aft mode on the floating hull.
+
+    The mode ``phi(h) = sum_k c_k h^k`` (k = 2..6, ``TwFAM1Sh``, h = height fraction of the
+    tower, phi(1) = 1) displaces a tower element horizontally by ``a = phi(h) q_t``; a
+    rotor-nacelle point at (x, z) moves with the tower top and its slope ``phi'_t``:
+    ``a = 1 + phi'_t (z - h_top)`` horizontally and ``b = -phi'_t x`` vertically (q_t = tower-top
+    deflection [m]). Kinetic and potential energy give ([1]_, ElastoDyn's tower model)::
+
+        m_qq = sum m (a^2 + b^2),  m_hq = sum m (a, b, z a - x b)   (surge, heave, pitch)
+        k_qq = FAStTunr1 AdjFASt sum EI phi''^2 dl - g sum N phi'^2 dl   (P-delta, N = mass above)
+        k_pitch,q = -g sum m a                                          (gravity of the tilt)
+
+    and the tower-base moment gains ``-S_q q_t'' + G_q q_t`` with ``S_q = sum m ((z - z_b) a - x b)``
+    and ``G_q = g sum m a``.
+
+    Parameters
+    ----------
+    ed, tower : dict
+        openfast_io ElastoDyn and ElastoDyn tower dictionaries.
+    props : dict
+        :func:`mass_properties` of the same deck.
+    g : float
+        Gravity [m s-2] (the ``.fst``'s ``Gravity``).
+
+    Returns
+    -------
+    dict
+        ``m_qq`` [kg], ``m_hq`` (3,) [kg, kg, kg m], ``k_qq`` [N m-1], ``k_hq`` (3,)
+        [N m-1, N m-1, N rad-1], ``S_q`` [kg m], ``G_q`` [N], ``frequency_fixed`` (fixed-base
+        frequency) [Hz].
+
+    References
+    ----------
+    .. [1] Jonkman, J. M. (2007). Dynamics Modeling and Loads Analysis of an Offshore
+       Floating Wind Turbine. NREL/TP-500-41958. doi:10.2172/921803
+    """
+    c = np.asarray(tower["TwFAM1Sh"], float)
+    powers = np.arange(2, 2 + c.size)
+    h_b, h_t = float(ed["TowerBsHt"]), float(ed["TowerHt"])
+    length = h_t - h_b
+    pts = props["points"]
+    m, x, z = pts["m"], pts["x"], pts["z"]
+    t0, t1 = props["groups"]["tower"]
+    r0, r1 = props["groups"]["rna"]
+    frac = (z[t0:t1] - h_b) / length
+    phi = (c * frac[:, None] ** powers).sum(axis=1)
+    dphi = (c * powers * frac[:, None] ** (powers - 1)).sum(axis=1) / length
+    ddphi = (c * powers * (powers - 1) * frac[:, None] ** (powers - 2)).sum(axis=1)
+    ddphi = ddphi / length**2
+    slope_top = float((c * powers).sum() / length)
+    a = np.zeros(m.size)
+    b = np.zeros(m.size)
+    a[t0:t1] = phi
+    a[r0:r1] = 1.0 + slope_top * (z[r0:r1] - h_t)
+    b[r0:r1] = -slope_top * x[r0:r1]
+    dl = length / (t1 - t0)
+    ei = np.interp(
+        frac, np.asarray(tower["HtFract"], float), np.asarray(tower["TwFAStif"], float)
+    )
+    ei = ei * float(tower.get("AdjFASt", 1.0)) * float(tower.get("FAStTunr1", 1.0))
+    m_tower = m[t0:t1]
+    above = m[r0:r1].sum() + np.cumsum(m_tower[::-1])[::-1] - 0.5 * m_tower
+    k_el = float((ei * ddphi**2).sum() * dl)
+    k_pd = float(-g * (above * dphi**2).sum() * dl)
+    m_qq = float((m * (a**2 + b**2)).sum())
+    return {
+        "m_qq": m_qq,
+        "m_hq": np.array([(m * a).sum(), (m * b).sum(), (m * (z * a - x * b)).sum()]),
+        "k_qq": k_el + k_pd,
+        "k_elastic": k_el,
+        "k_hq": np.array([0.0, 0.0, -g * (m * a).sum()]),
+        "S_q": float((m * ((z - h_b) * a - x * b)).sum()),
+        "G_q": float(g * (m * a).sum()),
+        "frequency_fixed": float(np.sqrt((k_el + k_pd) / m_qq) / (2 * np.pi)),
+    }
+
+
+def tower_guyan(mode):
+    """Quasi-static (Guyan) condensation of the tower mode into the hull DOFs.
+
+    Far below the tower's own frequency (0.35 Hz fixed base, 0.52 Hz on the floater) the
+    tower follows the hull quasi-statically, ``q_t = t . q`` with ``t = -k_hq / k_qq``; the
+    condensed hull gains ``dM = m_hq t^T + t m_hq^T + m_qq t t^T`` and
+    ``dK = -k_hq k_hq^T / k_qq`` (exact to O(w^2) of the dynamic condensation) [1]_.
+
+    Parameters
+    ----------
+    mode : dict
+        :func:`tower_fore_aft_mode`.
+
+    Returns
+    -------
+    dict
+        ``dM`` (3, 3), ``dK`` (3, 3) [SI], ``t`` (3,) tower-top deflection per hull DOF
+        [m m-1, m rad-1].
+
+    References
+    ----------
+    .. [1] Guyan, R. J. (1965). Reduction of stiffness and mass matrices. AIAA Journal 3(2),
+       380. doi:10.2514/3.2874
+    """
+    t = -np.asarray(mode["k_hq"], float) / mode["k_qq"]
+    m_hq = np.asarray(mode["m_hq"], float)
+    dm = np.outer(m_hq, t) + np.outer(t, m_hq) + mode["m_qq"] * np.outer(t, t)
+    dk = -np.outer(mode["k_hq"], mode["k_hq"]) / mode["k_qq"]
+    return {"dM": dm, "dK": dk, "t": t}

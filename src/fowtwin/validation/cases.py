@@ -20,7 +20,6 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
-import xarray as xr
 
 from fowtwin.engines import Case, constant_schedule, make_schedule
 from fowtwin.tmd import damping_from_ratio, stiffness_from_period
@@ -167,7 +166,7 @@ def compact_reference(run, case, *, step=2):
         # the settings of the run (its provenance: engine.openfast, deck, TMD mass)
         openfast_config_yaml=str(run.attrs.get("config_yaml", "")),
     )
-    return xr.Dataset(out)
+    return out
 
 
 def reference_for_case(ds, case, *, source):

@@ -36,6 +36,7 @@ _LAZY = {
     "tuned_scheme": "fowtwin.workflow.config_values",
     "wildcard_constraints": "fowtwin.workflow.config_values",
     "committed_reference": "fowtwin.workflow.validation",
+    "run_validation_compare": "fowtwin.workflow.validation",
     "validation_case_names": "fowtwin.workflow.validation",
     "validation_openfast_settings": "fowtwin.workflow.validation",
     "ENGINE_INPUTS": "fowtwin.workflow.engines",
@@ -124,4 +125,8 @@ __all__ = [
     "tests",
     "tuned_scheme",
     "wildcard_constraints",
+    "committed_reference",
+    "run_validation_compare",
+    "validation_case_names",
+    "validation_openfast_settings",
 ]

@@ -170,7 +170,10 @@ def _windowed_drag(m, rec, band, iv, window):
     w_len = max(1, int(round(window / rec.dt)))
     w_starts = np.arange(0, rec.n_steps, w_len)
     b_win = np.stack(
-        [equivalent_damping(m, np.cov(vel[:, i : i + w_len], bias=True)) for i in w_starts]
+        [
+            equivalent_damping(m, np.cov(vel[:, i : i + w_len], bias=True))
+            for i in w_starts
+        ]
     )
     cuts = np.union1d(iv.starts[iv.lengths > 0], w_starts)
     sched_idx = np.searchsorted(iv.starts, cuts, side="right") - 1

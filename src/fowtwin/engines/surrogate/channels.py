@@ -88,9 +88,11 @@ def row_plan(m, names):
 
 
 def _tower_coef(m):
-    """TwrBsMyt inertial part per hull acceleration: ``(-S, Sx, -J)``."""
+    """TwrBsMyt inertial part per hull acceleration: ``(-S, Sx, -J) - S_q t`` (the
+    condensed tower deflection ``q_t = t . q`` adds ``-S_q q_t''``)."""
     s_, sx, j_ = m.tower
-    return np.array([-s_, sx, -j_])
+    t, s_q, _g_q = m.tower_flex
+    return np.array([-s_, sx, -j_]) - s_q * t
 
 
 def output_matrices(m, a, rows):
@@ -120,12 +122,12 @@ def feedthrough(m, rows):
 def fd_rows(m, out, rows, q, u, band, rec):
     """Time series (rows, P, t) of the output rows, written into ``out``, from the
     frequency-domain hull responses q (P, nb, 3) and strokes u (P, nb, 3) on ``band``."""
-    s_, sx, j_ = m.tower
+    coef = _tower_coef(m)
     wb = band.w
     full = np.zeros((q.shape[0], rec.n_f // 2 + 1), complex)
     for r, (kind, i) in enumerate(rows):
         if kind == "twr":
-            x = (wb**2)[None, :] * (s_ * q[..., 0] - sx * q[..., 1] + j_ * q[..., 2])
+            x = -(wb**2)[None, :] * (q @ coef)
         elif kind == "ud":
             x = 1j * wb[None, :] * u[..., i]
         elif kind == "u":
@@ -162,7 +164,9 @@ def assemble(m, rows, y, names, k_t, c_t, eta_t):
             data[name] = np.rad2deg(row("q", i) + q0[i])
         elif kind == "twr":
             th = row("q", 2) + q0[2]
-            gravity = m.g * (sx * np.cos(th) + s_ * np.sin(th))
+            t, _s_q, g_q = m.tower_flex
+            hull = np.stack([row("q", j) + q0[j] for j in range(3)], axis=-1)
+            gravity = m.g * (sx * np.cos(th) + s_ * np.sin(th)) + g_q * (hull @ t)
             data[name] = (row("twr", 0) + gravity) / 1000.0  # kN m
         elif kind == "ZQ":
             data[name] = row("u", i)

@@ -99,6 +99,7 @@ class SurrogateModel:
             self._v("mass_matrix")
             + self._v("added_mass_inf")
             + self._v("mooring_added_mass")
+            + self._optional("tower_mass_correction", (3, 3))
         )
 
     @cached_property
@@ -121,7 +122,23 @@ class SurrogateModel:
 
     @cached_property
     def stiffness_hull(self):
-        return self._v("restoring_stiffness")
+        """Restoring stiffness incl. the condensed tower's gravity softening (3x3)."""
+        return self._v("restoring_stiffness") + self._optional(
+            "tower_stiffness_correction", (3, 3)
+        )
+
+    def _optional(self, name, shape):
+        """A model variable, or zeros for a model built before it existed."""
+        return self._v(name) if name in self.ds else np.zeros(shape)
+
+    @cached_property
+    def tower_flex(self):
+        """Condensed tower mode: (deflection per hull DOF t (3,), S_q [kg m], G_q [N])."""
+        return (
+            self._optional("tower_deflection", (3,)),
+            float(self.ds["twr_Sq"]) if "twr_Sq" in self.ds else 0.0,
+            float(self.ds["twr_Gq"]) if "twr_Gq" in self.ds else 0.0,
+        )
 
     @cached_property
     def damping_hull(self):
