@@ -45,4 +45,5 @@ rule all:
         rules.schedule.input,
         rules.runs.input,
         rules.postpro.input,
+        rules.validation.input,
         rules.sweeps.input,

@@ -1,13 +1,15 @@
-"""Snakemake script: the surrogate/OpenFAST comparison table and figures."""
+"""Snakemake script: the surrogate driven with each OpenFAST reference, the comparison
+table and figures (fowtwin.workflow.run_validation_compare)."""
 
 from fowtwin.logs import script_logger
 from fowtwin.workflow import run_validation_compare
 
 script_logger(snakemake.log[0])
+p = snakemake.params
 run_validation_compare(
-    dict(zip(snakemake.params.cases, snakemake.input.references, strict=True)),
-    dict(zip(snakemake.params.cases, snakemake.input.runs, strict=True)),
+    dict(zip(p.cases, snakemake.input.references, strict=True)),
+    snakemake.input.model,
     snakemake.output,
-    validation=snakemake.params.validation,
-    provenance=snakemake.params.provenance,
+    config={k: p[k] for k in ("validation", "sea_states", "synthesis", "tmd_mass")},
+    provenance=p.provenance,
 )

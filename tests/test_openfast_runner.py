@@ -42,6 +42,15 @@ UNITS = {
     **{f"SStC{n}_ZQD": "m/s" for n in (1, 2, 3)},
     **{f"SStC{n}_Fzi": "kN" for n in (1, 2, 3)},
     **{f"SStC{n}_Fzl": "kN" for n in (1, 2, 3)},
+    "PtfmTVxi": "m/s",
+    "PtfmTVzi": "m/s",
+    "PtfmRVyi": "deg/s",
+    "B1AddFxi": "N",
+    "B1AddFzi": "N",
+    "B1AddMyi": "N-m",
+    "B1WvsF2xi": "N",
+    "B1WvsF2zi": "N",
+    "B1WvsM2yi": "N-m",
 }
 
 FAKE = r"""#!{python}

@@ -1,36 +1,38 @@
 # Validation stage (issue #12): the surrogate against OpenFAST on the project's own decks.
-# Reference cases come from the `validation` config (fowtwin.validation.cases); their OpenFAST
-# runs are made here on the user's executable (validation.reference: openfast) or taken from
-# the compact copies committed under tests/data/validation (committed: nothing needs
-# OpenFAST, each copy is checked to be the configured case).
+# Reference cases come from the `validation` config (fowtwin.validation.cases). With
+# validation.reference: openfast their runs are made here on the user's executable and
+# compacted to results/validation/reference/; with `committed` (the default) the compact
+# copies under tests/data/validation are used and nothing needs OpenFAST. The comparison job
+# checks that every reference is the configured case, drives the surrogate with each
+# reference's own elevation and K/C, and writes the table and the figures.
 
 VALIDATION_CASES = fw.validation_case_names(config)
 VALIDATION_KEYS = ["validation", "sea_states", "tmd.mass", *SYNTHESIS_KEYS]
+# the compact references: made here (reference: openfast) or the committed copies
+VALIDATION_REFERENCES = fw.validation_references(config, workflow.basedir)
 
 
 localrules:
     validation,
-    validation_compare,
-
-
-rule validation_case:
-    output:
-        case="results/validation/cases/{vcase}.nc",
-    log:
-        "logs/validation/validation_case/{vcase}.log",
-    wildcard_constraints:
-        vcase="|".join(VALIDATION_CASES),
-    params:
-        validation=config["validation"],
-        sea_states=config["sea_states"],
-        synthesis=SYNTHESIS,
-        tmd_mass=config["tmd"]["mass"],
-        provenance=prov(*VALIDATION_KEYS),
-    script:
-        "../../scripts/validation_case.py"
 
 
 if config["validation"]["reference"] == "openfast":
+
+    rule validation_case:
+        output:
+            case="results/validation/cases/{vcase}.nc",
+        log:
+            "logs/validation/validation_case/{vcase}.log",
+        wildcard_constraints:
+            vcase="|".join(VALIDATION_CASES),
+        params:
+            validation=config["validation"],
+            sea_states=config["sea_states"],
+            synthesis=SYNTHESIS,
+            tmd_mass=config["tmd"]["mass"],
+            provenance=prov(*VALIDATION_KEYS),
+        script:
+            "../../scripts/validation_case.py"
 
     rule validation_openfast:
         input:
@@ -65,53 +67,39 @@ if config["validation"]["reference"] == "openfast":
         script:
             "../../scripts/validation_reference.py"
 
-else:
-
-    rule validation_reference:
-        input:
-            case="results/validation/cases/{vcase}.nc",
-            committed=fw.committed_reference(workflow.basedir, "{vcase}"),
-        output:
-            reference="results/validation/reference/{vcase}.nc",
-        log:
-            "logs/validation/validation_reference/{vcase}.log",
-        params:
-            provenance=prov(*VALIDATION_KEYS),
-        script:
-            "../../scripts/validation_reference.py"
-
-
-rule validation_surrogate:
-    input:
-        reference="results/validation/reference/{vcase}.nc",
-        model="results/model/surrogate.nc",
-    output:
-        run="results/validation/surrogate/{vcase}.nc",
-    log:
-        "logs/validation/validation_surrogate/{vcase}.log",
-    params:
-        tmd_mass=config["tmd"]["mass"],
-        provenance=prov(*VALIDATION_KEYS),
-    script:
-        "../../scripts/validation_surrogate.py"
-
 
 rule validation_compare:
     input:
-        references=expand(
-            "results/validation/reference/{vcase}.nc", vcase=VALIDATION_CASES
-        ),
-        runs=expand("results/validation/surrogate/{vcase}.nc", vcase=VALIDATION_CASES),
+        references=VALIDATION_REFERENCES,
+        model="results/model/surrogate.nc",
     output:
-        table="results/tables/validation_surrogate_openfast.csv",
+        runs=expand("results/validation/surrogate/{vcase}.nc", vcase=VALIDATION_CASES),
+        table=report(
+            "results/tables/validation_surrogate_openfast.csv",
+            caption="../report/validation_table.rst",
+            category="Validation",
+        ),
         md="results/tables/validation_surrogate_openfast.md",
-        psd="results/figures/validation_psd.png",
-        fig07="results/figures/fig07_simplified_vs_full.png",
+        sensitivity="results/tables/validation_damping_sensitivity.csv",
+        gains="results/tables/validation_scheduled_gains.csv",
+        psd=report(
+            "results/figures/validation_psd.png",
+            caption="../report/validation_psd.rst",
+            category="Validation",
+        ),
+        fig07=report(
+            "results/figures/fig07_simplified_vs_full.png",
+            caption="../report/fig07.rst",
+            category="Validation",
+        ),
     log:
         "logs/validation/validation_compare.log",
     params:
         cases=VALIDATION_CASES,
         validation=config["validation"],
+        sea_states=config["sea_states"],
+        synthesis=SYNTHESIS,
+        tmd_mass=config["tmd"]["mass"],
         provenance=prov(*VALIDATION_KEYS),
     script:
         "../../scripts/validation_compare.py"

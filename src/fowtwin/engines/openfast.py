@@ -22,6 +22,7 @@ import fcntl
 import json
 import logging
 import shutil
+import threading
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -48,7 +49,8 @@ from fowtwin.engines.openfast_run import (
     run_openfast,
 )
 from fowtwin.errors import DatasetError, EngineError
-from fowtwin.io import read_dataset, write_dataset
+from fowtwin.io import read_dataset as _read_dataset
+from fowtwin.io import write_dataset as _write_dataset
 
 __all__ = [
     "ENV_EXECUTABLE",
@@ -63,6 +65,23 @@ __all__ = [
 ]
 
 logger = logging.getLogger(__name__)
+
+#: netCDF4/HDF5 is not thread-safe: the worker threads of :func:`simulate_batch` read and
+#: write their case results one at a time (a concurrent write crashed the process).
+_NETCDF_LOCK = threading.Lock()
+
+
+def read_dataset(path):
+    """:func:`fowtwin.io.read_dataset` (loads and closes the file) under :data:`_NETCDF_LOCK`."""
+    with _NETCDF_LOCK:
+        return _read_dataset(path)
+
+
+def write_dataset(ds, path):
+    """:func:`fowtwin.io.write_dataset` under :data:`_NETCDF_LOCK`."""
+    with _NETCDF_LOCK:
+        return _write_dataset(ds, path)
+
 
 _STAMP = "fowtwin_done.json"
 _RESULT = "case_result.nc"

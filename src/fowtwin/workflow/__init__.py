@@ -39,6 +39,7 @@ _LAZY = {
     "run_validation_compare": "fowtwin.workflow.validation",
     "validation_case_names": "fowtwin.workflow.validation",
     "validation_openfast_settings": "fowtwin.workflow.validation",
+    "validation_references": "fowtwin.workflow.validation",
     "ENGINE_INPUTS": "fowtwin.workflow.engines",
     "OPENFAST_WORK_DIR": "fowtwin.workflow.engines",
     "engine_inputs": "fowtwin.workflow.engines",
@@ -129,4 +130,5 @@ __all__ = [
     "run_validation_compare",
     "validation_case_names",
     "validation_openfast_settings",
+    "validation_references",
 ]

@@ -12,6 +12,7 @@ __all__ = [
     "run_validation_compare",
     "validation_case_names",
     "validation_openfast_settings",
+    "validation_references",
 ]
 
 #: Folder of the validation's OpenFAST case folders (finished ones are reused).
@@ -40,41 +41,72 @@ def committed_reference(basedir, vcase):
     return str(Path(basedir) / COMMITTED_DIR / f"{vcase}.nc")
 
 
-def run_validation_compare(references, runs, output, *, validation, provenance):
-    """Write the validation table(s) and figures from the references and surrogate runs.
+def validation_references(config: Mapping, basedir):
+    """Paths of the compact references the comparison reads, in case order: made by the
+    workflow (``validation.reference: openfast``) or committed. (list of str)"""
+    names = validation_case_names(config)
+    if config["validation"]["reference"] == "openfast":
+        return [f"results/validation/reference/{c}.nc" for c in names]
+    return [committed_reference(basedir, c) for c in names]
+
+
+def run_validation_compare(references, model, output, *, config, provenance):
+    """Check the references, run the surrogate on each, write the tables and figures.
 
     Parameters
     ----------
-    references, runs : Mapping
-        Case name -> path of the compact OpenFAST reference / the surrogate run.
+    references : Mapping
+        Case name -> path of its compact OpenFAST reference (committed or made here).
+    model : path-like
+        ``results/model/surrogate.nc``.
     output : snakemake output
-        ``table``, ``md``, ``psd``, ``fig07`` paths; the damping-sensitivity and scheduled-
-        gains tables are written next to ``table`` (``validation_damping_sensitivity`` and
-        ``validation_scheduled_gains``, .csv and .md).
-    validation : Mapping
-        The ``validation`` config section.
+        ``runs`` (one surrogate run per case, in order), ``table``, ``md``,
+        ``sensitivity``, ``gains`` (CSV; .md next to each), ``psd``, ``fig07``.
+    config : Mapping
+        ``validation``, ``sea_states``, ``synthesis`` (wave-synthesis settings) and
+        ``tmd_mass`` [kg].
     provenance : Mapping
         Provenance attributes.
+
+    Raises
+    ------
+    ValueError
+        If a reference was made for another case than the config defines.
     """
-    from fowtwin.io import read_dataset, write_table
+    from fowtwin.engines import get_engine
+    from fowtwin.io import read_dataset, write_dataset, write_table
     from fowtwin.plots._common import save_figure
     from fowtwin.plots.validation import fig07_simplified_vs_full, validation_psd
+    from fowtwin.validation import reference_for_case, validation_case
     from fowtwin.validation.compare import (
         damping_sensitivity,
         recovered_gains,
+        surrogate_run,
         validation_table,
     )
 
-    refs = {k: read_dataset(v) for k, v in references.items()}
-    surs = {k: read_dataset(v) for k, v in runs.items()}
-    engines = {
+    validation = config["validation"]
+    engine = get_engine("surrogate", model=model, tmd_mass=config["tmd_mass"])
+    refs, surs = {}, {}
+    for (name, path), run_path in zip(references.items(), output.runs, strict=True):
+        case = validation_case(
+            name,
+            validation,
+            config["sea_states"],
+            config["synthesis"],
+            tmd_mass=config["tmd_mass"],
+        )
+        refs[name] = reference_for_case(read_dataset(path), case, source=str(path))
+        surs[name] = surrogate_run(refs[name], engine)
+        surs[name].attrs.update(case_name=name, case_id=case.case_id)
+        write_dataset(surs[name], run_path, provenance=provenance)
+    prov = {
+        **dict(provenance),
         "engine": "surrogate vs openfast",
         "engine_version": (
-            f"{next(iter(surs.values())).attrs.get('engine_version', '')} vs "
-            f"{next(iter(refs.values())).attrs.get('engine_version', '')}"
+            f"{engine.version} vs {next(iter(refs.values())).attrs.get('engine_version')}"
         ),
     }
-    prov = {**dict(provenance), **engines}
     bands = {
         "lead_in_s": float(validation["lead_in_s"]),
         "lf_cutoff_hz": float(validation["lf_cutoff_hz"]),
@@ -83,22 +115,11 @@ def run_validation_compare(references, runs, output, *, validation, provenance):
     pairs = {k: (refs[k], surs[k]) for k in refs}
     table = validation_table(pairs, **bands)
     write_table(table, output.table, md_path=output.md, provenance=prov)
-    folder = Path(output.table).parent
-    sens = damping_sensitivity(table)
-    write_table(
-        sens,
-        folder / "validation_damping_sensitivity.csv",
-        md_path=folder / "validation_damping_sensitivity.md",
-        provenance=prov,
-    )
-    if "scheduled" in refs:
-        gains = recovered_gains(refs["scheduled"])
-        write_table(
-            gains,
-            folder / "validation_scheduled_gains.csv",
-            md_path=folder / "validation_scheduled_gains.md",
-            provenance=prov,
-        )
+    for df, path in (
+        (damping_sensitivity(table), output.sensitivity),
+        (recovered_gains(refs["scheduled"]), output.gains),
+    ):
+        write_table(df, path, md_path=Path(path).with_suffix(".md"), provenance=prov)
     save_figure(
         validation_psd(
             pairs,
@@ -108,7 +129,7 @@ def run_validation_compare(references, runs, output, *, validation, provenance):
         ),
         output.psd,
     )
-    full = refs.get(f"{validation['simplified']}_light")
+    full = refs[f"{validation['simplified']}_light"]
     save_figure(
         fig07_simplified_vs_full(
             full, refs["simplified"], lead_in_s=bands["lead_in_s"]
