@@ -230,7 +230,9 @@ def _rigid_tower_periods(ds, *, lines=True):
 def test_moordyn_line_dynamics_reproduce_openfast_periods(ds):
     # the reference was a rigid-tower OpenFAST run: compare the rigid-tower periods
     assert ds.attrs["build_mooring_dynamics"] == "moordyn"
-    rigid = dict(zip(("surge", "heave", "pitch"), _rigid_tower_periods(ds), strict=True))
+    rigid = dict(
+        zip(("surge", "heave", "pitch"), _rigid_tower_periods(ds), strict=True)
+    )
     for dof, ref in OPENFAST_MOORDYN_PERIODS.items():
         got = rigid[dof]
         assert got == pytest.approx(ref, rel=0.005), dof

@@ -184,6 +184,7 @@ tower_deflection: {units: "m m-1; m rad-1", long_name: quasi-static tower-top fo
 twr_Sq: {units: kg m, long_name: tower-base moment per tower-top acceleration of the tower mode}
 twr_Gq: {units: N, long_name: tower-base gravity moment per tower-top deflection}
 tower_frequency_fixed_base: {units: Hz, long_name: fixed-base frequency of the first tower fore-aft mode}
+deck_initial_pose: {units: "m; m; rad", long_name: "initial platform surge, heave, pitch of the deck (ElastoDyn; where OpenFAST starts)"}
 mooring_wave_damping: {units: "N s m-1; N s rad-1; N s; N m s rad-1", long_name: increment of the mooring-line damping in the reference sea over the calm value (surge and pitch)}
 mooring_wave_velocity: {units: m s-1, long_name: rms fairlead velocity of the reference sea of the in-wave line damping}
 mooring_calm_velocity: {units: m s-1, long_name: rms fairlead velocity of the calm line-damping identification}

@@ -96,7 +96,7 @@ def deck_environment(deck):
     dict
         ``rho`` [kg m-3], ``g`` [m s-2], ``depth`` [m], ``ulen`` (``WAMITULEN``) [m],
         ``vol0`` (``PtfmVol0``) [m3], ``heading`` (``WaveDir``) [deg] and ``pot`` (the WAMIT
-        root path).
+        root path), ``initial_pose`` (ElastoDyn's initial surge [m], heave [m], pitch [rad]).
     """
     fst, hd, ss = deck["fst"], deck["hydrodyn"], deck["seastate"]
     pot = Path(str(np.atleast_1d(hd["PotFile"])[0]).strip('"'))
@@ -111,6 +111,14 @@ def deck_environment(deck):
         "vol0": float(np.atleast_1d(hd["PtfmVol0"])[0]),
         "heading": float(ss.get("WaveDir", 0.0)),
         "pot": pot,
+        # ElastoDyn's initial platform pose (where an OpenFAST run starts) [m, m, rad]
+        "initial_pose": np.array(
+            [
+                float(deck["elastodyn"]["PtfmSurge"]),
+                float(deck["elastodyn"]["PtfmHeave"]),
+                np.deg2rad(float(deck["elastodyn"]["PtfmPitch"])),
+            ]
+        ),
     }
 
 
@@ -469,6 +477,7 @@ def assemble_dataset(env, mass, hydro, moor, rad, lines, tower, *, attrs):
         "radiation_B": (("rad_state", "dof"), rad["B"]),
         "radiation_C": (("dof", "rad_state"), rad["C"]),
         "equilibrium": ("dof", moor["q0"]),
+        "deck_initial_pose": ("dof", env["initial_pose"]),
         "equilibrium_tension": ("line", moor["tension0"]),
         "natural_period_quasistatic": ("dof", lines["periods_qs"]),
         "mooring_fit_residual": ("dof", lines["residual"]),

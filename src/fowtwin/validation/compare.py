@@ -127,10 +127,14 @@ def reference_case(ref):
     )
 
 
-def surrogate_run(ref, engine):
-    """The surrogate (``engine``) driven with a reference's elevation and K/C, on the
+def surrogate_run(ref, model):
+    """The surrogate driven with a reference's elevation and K/C, from the deck's initial
+    pose as OpenFAST starts (``initial_state="deck"``: the hull at the PRP, at rest, so the
+    lead-in transient towards the static equilibrium is the same in both engines), on the
     reference's time grid. (xarray.Dataset)"""
-    run = engine.simulate(reference_case(ref))
+    from fowtwin.engines.surrogate import simulate
+
+    run = simulate(reference_case(ref), model=model, initial_state="deck")
     return (
         run.interp(time=ref["time"].values)
         if run.sizes["time"] != ref.sizes["time"]

@@ -87,6 +87,7 @@ def run_validation_compare(references, model, output, *, config, provenance):
 
     validation = config["validation"]
     engine = get_engine("surrogate", model=model, tmd_mass=config["tmd_mass"])
+    model = engine.model  # loaded once, its TMD mass checked against tmd.mass
     refs, surs = {}, {}
     for (name, path), run_path in zip(references.items(), output.runs, strict=True):
         case = validation_case(
@@ -97,7 +98,7 @@ def run_validation_compare(references, model, output, *, config, provenance):
             tmd_mass=config["tmd_mass"],
         )
         refs[name] = reference_for_case(read_dataset(path), case, source=str(path))
-        surs[name] = surrogate_run(refs[name], engine)
+        surs[name] = surrogate_run(refs[name], model)
         surs[name].attrs.update(case_name=name, case_id=case.case_id)
         write_dataset(surs[name], run_path, provenance=provenance)
     prov = {

@@ -15,7 +15,7 @@ import numpy as np
 import xarray as xr
 
 from fowtwin.engines import FIDELITIES, check_gains
-from fowtwin.engines.surrogate.channels import assemble, row_plan
+from fowtwin.engines.surrogate.channels import VELOCITY_ROWS, assemble, row_plan
 from fowtwin.engines.surrogate.forces import _fine_n, _forces_on_grid
 from fowtwin.engines.surrogate.frequency import (
     _solve_fd,
@@ -40,7 +40,7 @@ FIDELITY_NOTES = {
     ),
 }
 
-_INITIAL_STATES = ("rest", "periodic")
+_INITIAL_STATES = ("rest", "periodic", "deck")
 
 
 @dataclass(frozen=True)
@@ -96,7 +96,9 @@ def _check_fidelity(fidelity):
 def _check_initial(initial_state):
     if initial_state not in _INITIAL_STATES:
         raise ValueError(
-            f"initial_state must be 'rest' or 'periodic', got {initial_state!r}"
+            "initial_state must be 'rest' (at the static equilibrium), 'deck' (at the "
+            "deck's initial platform pose, as OpenFAST starts) or 'periodic', got "
+            f"{initial_state!r}"
         )
 
 
@@ -155,18 +157,22 @@ def _mean_setting(iv):
     return k_mean, c_mean
 
 
-def _windowed_drag(m, rec, band, iv, window):
+def _windowed_drag(m, rec, band, iv, window, vel=None):
     """The intervals split at drag windows, each piece with its window's B_eq.
 
     sigma_v per window is the standard deviation, within the window, of the hull velocity
     response at the mean TMD setting and the record-wide B_eq (a first-order correction
     for records whose sea state changes); ``iv.drag`` is that record-wide B_eq (3, 3).
+    ``vel`` (3, n_steps), if given, is the hull velocity to take it from instead (the
+    time-domain response of a start away from the equilibrium, transient included).
     """
-    k_mean, c_mean = _mean_setting(iv)
-    q, _u = _solve_fd(m, band.w, band.spec, k_mean, c_mean, iv.drag[None])
-    full = np.zeros((3, rec.n_f // 2 + 1), complex)
-    full[:, band.index] = 1j * band.w[None, :] * q[0].T
-    vel = np.fft.irfft(full, n=rec.n_f, axis=1)[:, : rec.n_steps] * (rec.n_f / rec.n)
+    if vel is None:
+        k_mean, c_mean = _mean_setting(iv)
+        q, _u = _solve_fd(m, band.w, band.spec, k_mean, c_mean, iv.drag[None])
+        full = np.zeros((3, rec.n_f // 2 + 1), complex)
+        full[:, band.index] = 1j * band.w[None, :] * q[0].T
+        vel = np.fft.irfft(full, n=rec.n_f, axis=1)[:, : rec.n_steps]
+        vel = vel * (rec.n_f / rec.n)
     w_len = max(1, int(round(window / rec.dt)))
     w_starts = np.arange(0, rec.n_steps, w_len)
     b_win = np.stack(
@@ -225,9 +231,13 @@ def _simulate_one(m, case, names, options, cache):
     b_eq = band_drag(m, rec, band, *_mean_setting(iv))[0]
     iv = Intervals(starts, lengths, k_s, c_s, b_eq)
     note = "stochastic, per case, at the time-weighted mean TMD setting"
-    windowed = drag_window is not None and initial_state == "rest"
+    windowed = drag_window is not None and initial_state in ("rest", "deck")
     if windowed and rec.n_steps * rec.dt > 1.5 * drag_window:
-        iv = _windowed_drag(m, rec, band, iv, drag_window)
+        vel = None
+        if initial_state == "deck":  # the start transient raises the early velocities
+            probe = Systems(VELOCITY_ROWS, rec.dt, cid, cache)
+            vel = run_intervals(m, f, iv, probe, initial_state).T
+        iv = _windowed_drag(m, rec, band, iv, drag_window, vel)
         note = (
             f"stochastic, per {drag_window:g} s window (sigma_v of the response at the "
             "mean TMD setting in each window; one correction pass)"

@@ -17,6 +17,7 @@ from fowtwin.engines.surrogate.model import N_HULL, N_Q
 
 __all__ = [
     "CHANNEL_TABLE",
+    "VELOCITY_ROWS",
     "assemble",
     "channel_names",
     "fd_rows",
@@ -48,7 +49,11 @@ _KIND_ROWS = {
 }
 
 #: State index of row kinds that pick one state: offset + index.
-_STATE_OFFSET = {"q": 0, "u": N_HULL, "ud": N_Q + N_HULL}
+_STATE_OFFSET = {"q": 0, "u": N_HULL, "ud": N_Q + N_HULL, "qd": N_Q}
+
+#: Rows of the hull velocities (surge, heave, pitch), for the drag windows of a start away
+#: from the equilibrium (:func:`fowtwin.engines.surrogate.cases._windowed_drag`).
+VELOCITY_ROWS = [("qd", 0), ("qd", 1), ("qd", 2)]
 
 
 def channel_names(channels):

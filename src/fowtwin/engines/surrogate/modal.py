@@ -339,7 +339,9 @@ def run_intervals(m, f_full, iv, sy, initial):
 
     ``f_full`` are the hull forces on the output grid (at least ``iv.n_steps`` samples;
     ``initial="periodic"`` takes them as one period and starts in the periodic state of
-    the single interval). The systems not yet in ``sy`` are decomposed together.
+    the single interval; ``"deck"`` starts at rest in the deck's initial platform pose,
+    ``"rest"`` at rest in the static equilibrium). The systems not yet in ``sy`` are
+    decomposed together.
     """
     dt = sy.dt
     n_steps = iv.n_steps
@@ -347,6 +349,8 @@ def run_intervals(m, f_full, iv, sy, initial):
     y = np.empty((n_steps, len(sy.rows)))
     keys = _prepare(m, iv, np.asarray(iv.lengths) > 0, sy)
     state = np.zeros(2 * N_Q + m.radiation[0].shape[0])
+    if initial == "deck":  # at rest in the deck's initial pose (OpenFAST's start)
+        state[:N_HULL] = m.deck_initial_offset
     # periodic start (one interval): one period of the forcing, wrapping to its first row
     wrapped = np.vstack([f_full, f_full[:1]]) if initial == "periodic" else None
     for i0, length, key in zip(iv.starts, iv.lengths, keys, strict=True):

@@ -185,6 +185,15 @@ class SurrogateModel:
         return self._v("equilibrium")
 
     @cached_property
+    def deck_initial_offset(self):
+        """The deck's initial platform pose (ElastoDyn PtfmSurge/Heave/Pitch) less the
+        static equilibrium: where an OpenFAST run starts, as a displacement (3,) [m, m,
+        rad]; zero for a model without ``deck_initial_pose``."""
+        if "deck_initial_pose" not in self.ds:
+            return np.zeros(N_HULL)
+        return self._v("deck_initial_pose") - self.equilibrium
+
+    @cached_property
     def excitation(self):
         return self._v("excitation_omega"), self._v("excitation_re") + 1j * self._v(
             "excitation_im"
