@@ -67,6 +67,9 @@ engine:
 tmd:
   mass: 686000.0             # m of each of the three TMDs [kg] (eq. 8)
   stc_files: null            # StC files with TMD positions; null = deck's StC-Force-Col1..3.dat
+  stroke_limit_m: null       # end stops at +-L [m]; null = the StC template's stops (10 m, column keel)
+  stop_stiffness: 1.0e+7     # OpenFAST end-stop spring StC_Z_KS [N m-1]
+  stop_damping: 1.0e+6       # OpenFAST end-stop damper StC_Z_CS, moving into a stop [N s m-1]
 
 # --- Characterization tests ("Characterization tests", "TMD set-point characterization") ----
 characterization:
@@ -123,7 +126,8 @@ lookup:
   ramp_s: 200                # T_ramp: ramp-in simulated before them [s]
   fidelity: simplified       # the study's simplified model
   dt: 0.1                    # engine step of the lookup runs [s]
-  zeta_bounds: [0.0, 1.0]    # zeta in [0, 1]: underdamped TMDs (eq. 9)
+  zeta_bounds: [0.0, 1.0]    # zeta in [0, 1]: the study's policy (underdamped TMDs, eq. 9)
+  stroke_exceedance: 0.001   # allowed P(|stroke| > tmd.stroke_limit_m); beyond: fitness x P/0.001
   weights: {PtfmPitch: 1.0}  # fitness: std of pitch after the ramp
   generations: 15            # GA generations per sea state (one gene)
   ga:
@@ -134,8 +138,9 @@ lookup:
 
 # --- K/C schedules (fig 9, Table 5) ----------------------------------------------------------
 schedule:
-  controllers: [fixed, cssc, fssc]  # simulated for every test
-  fixed_sea_state: SS2       # the fixed TMDs keep SS2's lookup tuning (design sea state)
+  controllers: [locked, passive, pssc, cssc, fssc]  # simulated for every test
+  # locked = TMDs locked, only their mass acts (the study's "fixed" case, every ratio's baseline)
+  passive_sea_state: SS2     # the passive TMDs keep SS2's lookup tuning (design sea state)
   calibration: characterization     # f0 = a k^b from the TMD system identification (Table 5)
 
 # --- Full simulations -----------------------------------------------------------------------

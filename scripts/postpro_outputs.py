@@ -1,5 +1,5 @@
-"""Snakemake script: steepness statistics (fig 17 data), the study's Table 7 and figs 14-18
-of the figure test."""
+"""Snakemake script: steepness statistics (fig 17 data), the study's Table 7 (every controller
+v. locked and v. passive, and FSSC/CSSC) and figs 14-18 of the figure test."""
 
 from fowtwin.io import read_dataset, write_dataset, write_table
 from fowtwin.logs import script_logger
@@ -22,8 +22,8 @@ write_table(
     float_format="%.3f",
     provenance=provenance_of(resp.attrs),
 )
-save_figure(fp.fig14_split_response(read_dataset(i.fixed), test), o.fig14)
+save_figure(fp.fig14_split_response(read_dataset(i.locked), test), o.fig14)
 save_figure(fp.fig15_rao(resp), o.fig15)
-save_figure(fp.fig16_ratio_vs_fixed(resp), o.fig16)
+save_figure(fp.fig16_ratio_vs_baselines(resp), o.fig16)
 save_figure(fp.fig17_steepness(read_dataset(o.steepness)), o.fig17)
-save_figure(fp.fig18_fssc_vs_cssc(resp), o.fig18)
+save_figure(fp.fig18_ratio_squares(resp), o.fig18)

@@ -21,7 +21,7 @@ sched = controller_schedule(
     calibration=cal,
     mass=p.mass,
     detection=detection,
-    fixed_sea_state=p.fixed_sea_state,
+    passive_sea_state=p.passive_sea_state,
 )
 prov = inherit_engine(p.provenance, lookup.attrs)
 write_dataset(sched, snakemake.output.schedule, provenance=prov)

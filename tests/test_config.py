@@ -63,14 +63,23 @@ MALFORMED = [
     ("lookup.seed", 99, "lookup.seed"),
     ("lookup.zeta_bounds", [0.6, 0.2], "lookup.zeta_bounds"),
     ("lookup.n_waves", 1, "lookup.n_waves"),
-    ("schedule.fixed_sea_state", "SS7", "schedule.fixed_sea_state"),
-    ("schedule.controllers", ["fixed", "mpc"], "schedule.controllers.1", "'mpc'"),
+    ("lookup.zeta_bounds", [-0.1, 1.5], "lookup.zeta_bounds"),
+    ("schedule.passive_sea_state", "SS7", "schedule.passive_sea_state"),
+    ("schedule.controllers", ["locked", "mpc"], "schedule.controllers", "'mpc'"),
+    (
+        "schedule.controllers",
+        ["locked", "Bad-Name"],
+        "schedule.controllers.1",
+        "'Bad-Name'",
+    ),
+    ("tmd.stroke_limit_m", 0.0, "tmd.stroke_limit_m"),
+    ("lookup.stroke_exceedance", 1.0, "lookup.stroke_exceedance"),
     ("postpro.threshold", 1.5, "postpro.threshold"),
     ("runs.fidelity", "medium", "runs.fidelity"),
 ]
 
 
-@pytest.mark.parametrize("case", MALFORMED, ids=[m[0] for m in MALFORMED])
+@pytest.mark.parametrize("case", MALFORMED, ids=[f"{m[0]}={m[1]!r}" for m in MALFORMED])
 def test_malformed_config_rejected_naming_key(base_config, case):
     key, value, expected, *value_text = case
     _set(base_config, key, value)
@@ -83,6 +92,11 @@ def test_malformed_config_rejected_naming_key(base_config, case):
     ):  # the message shows the bad value (or says the key is unknown)
         shown = value_text[0] if value_text else repr(value)
         assert shown in message or "unknown key" in message
+
+
+def test_zeta_bounds_above_one_are_a_valid_policy(base_config):
+    base_config["lookup"]["zeta_bounds"] = [0.0, 2.0]
+    validate_config(base_config)
 
 
 @pytest.mark.slow

@@ -409,3 +409,69 @@ def test_case_file_with_edited_data_is_rejected(tmp_path):
     ds["stiffness"][0, 0] = 5e6
     with pytest.raises(ValueError, match="case_id"):
         case_from_dataset(ds)
+
+
+# --- locked TMDs, end stops, over-damped TMDs ----------------------------------------------------
+
+
+def test_locked_deck_is_the_base_deck_with_the_stcs_off(tmp_path):
+    from fowtwin.engines import locked_schedule
+
+    case = Case(_elevation(), locked_schedule(), fidelity="simplified", dt=0.1)
+    vt = _reread(write_case_deck(case, tmp_path, DeckSettings(tmd_mass=MASS)))
+    base = read_deck()["elastodyn"]
+    for (
+        key
+    ) in _ED_KEYS:  # ballast NOT reduced: the TMD masses ride in the deck's platform
+        assert vt["ElastoDyn"][key] == pytest.approx(base[key], rel=1e-12), key
+    assert vt["ServoDyn"]["NumSStC"] == 3
+    for stc in vt["SStC"]:
+        assert stc["StC_DOF_MODE"] == 0 and not stc["StC_Z_DOF"]
+        assert stc["StC_CMODE"] == 0
+    assert not (tmp_path / "case_schedule.dat").exists()
+
+
+@pytest.mark.parametrize("limit", [None, 2.5])
+def test_decks_write_real_end_stops(tmp_path, limit):
+    from fowtwin.deck import stc_stop_positions
+
+    settings = DeckSettings(
+        tmd_mass=MASS, stroke_limit=limit, stop_stiffness=3.0e7, stop_damping=2.0e6
+    )
+    case = Case(_elevation(), constant_schedule([1e6] * 3, [1e5] * 3), dt=0.1)
+    vt = _reread(write_case_deck(case, tmp_path, settings))
+    psp, nsp = (limit, -limit) if limit else stc_stop_positions()
+    for stc in vt["SStC"]:
+        assert (stc["StC_Z_PSP"], stc["StC_Z_NSP"]) == (psp, nsp)
+        assert stc["StC_Z_KS"] == 3.0e7 and stc["StC_Z_CS"] == 2.0e6
+
+
+def test_template_stops_are_the_default_stroke_limit():
+    from fowtwin.deck import STC_TEMPLATE, read_stc_values, stc_stop_positions
+
+    v = read_stc_values(STC_TEMPLATE, ("StC_Z_PSP", "StC_Z_NSP"))
+    assert stc_stop_positions() == (v["StC_Z_PSP"], v["StC_Z_NSP"])
+    assert v["StC_Z_PSP"] > 0 > v["StC_Z_NSP"]
+
+
+@pytest.mark.parametrize(
+    "field, value, match",
+    [
+        ("stroke_limit", -1.0, "stroke_limit"),
+        ("stop_stiffness", -5.0, "stop_stiffness"),
+    ],
+)
+def test_bad_stop_settings_rejected(field, value, match):
+    with pytest.raises(DeckError, match=match):
+        DeckSettings(tmd_mass=MASS, **{field: value})
+
+
+def test_overdamped_tmds_are_written_as_commanded(tmp_path):
+    # zeta = C / (2 sqrt(K m)) = 3: the engine accepts any zeta >= 0 (a policy of the
+    # lookup GA, not of the engine)
+    k = 2.0e5
+    c = 3.0 * 2 * np.sqrt(k * MASS)
+    case = Case(_elevation(), constant_schedule([k] * 3, [c] * 3), dt=0.1)
+    vt = _reread(write_case_deck(case, tmp_path, DeckSettings(tmd_mass=MASS)))
+    for stc in vt["SStC"]:
+        assert stc["StC_Z_K"] == pytest.approx(k) and stc["StC_Z_C"] == pytest.approx(c)

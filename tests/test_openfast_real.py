@@ -102,3 +102,100 @@ def test_real_run_is_sane_and_stamped(scheduled_run):
     eta_in = case.elevation.interp(time=ds["time"]).values
     eta_out = ds["Wave1Elev"].values
     assert np.corrcoef(eta_in, eta_out)[0, 1] > 0.99
+
+
+# --- locked TMDs and end stops (issue 15) -----------------------------------------------------
+
+
+def _burst(duration=300.0, dt=0.1, seed=0):
+    """Broad-band waves for 60 s, then calm: the hull then decays freely."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, duration + dt / 2, dt)
+    eta = sum(
+        0.3 * np.sin(2 * np.pi * t / p + rng.uniform(0, 2 * np.pi))
+        for p in np.linspace(8.0, 30.0, 40)
+    )
+    eta *= np.where(t < 60.0, np.sin(np.pi * t / 60.0) ** 2, 0.0)
+    return xr.DataArray(eta, coords={"time": t}, dims="time", name="Wave1Elev")
+
+
+def _engine(tmp_path_factory, **settings):
+    return get_engine(
+        "openfast",
+        executable=str(EXE),
+        work_dir=str(tmp_path_factory.mktemp("openfast")),
+        timeout_s=1800,
+        tmd_mass=686000.0,
+        **settings,
+    )
+
+
+def test_locked_run_reproduces_the_locked_free_decay_periods(tmp_path_factory):
+    """StCs off and the deck's own ballast: after a wave burst the hull oscillates at the
+    locked free-decay periods of the characterization stage (within 3 %: the surrogate's
+    decay and OpenFAST's deck differ in their hydrodynamic models, not in the lock)."""
+    from _surrogate_model import built_model
+
+    from fowtwin.characterization.decay import (
+        free_decay_dataset,
+        zero_upcrossing_period,
+    )
+    from fowtwin.engines import locked_schedule
+
+    case = Case(
+        _burst(), locked_schedule(), fidelity="simplified", dt=0.05, name="locked"
+    )
+    ds = _engine(tmp_path_factory).simulate(case)
+    for n in (1, 2, 3):
+        np.testing.assert_array_equal(ds[f"SStC{n}_ZQ"].values, 0.0)
+        assert np.abs(ds[f"SStC{n}_Fzl"].values).max() < 1e-6
+    decay = free_decay_dataset(
+        built_model(), heave_amplitude=2.0, pitch_amplitude=3.0, duration=600.0
+    )
+    tail = ds["time"].values > 120.0
+    for dof, ch in (("heave", "PtfmHeave"), ("pitch", "PtfmPitch")):
+        x = ds[ch].values[tail]
+        period = zero_upcrossing_period(x - x.mean(), 0.05)
+        assert period == pytest.approx(float(decay["period"].sel(dof=dof)), rel=0.03)
+
+
+def test_end_stops_bound_a_lightly_damped_stroke(tmp_path_factory, caplog):
+    """zeta = 0.02 at SS2's period drives the strokes past a 1 m limit: the stops bound
+    them near the limit, the stop force K u + C u' - Fzl is K_S (|u| - L) past the stops and
+    0 inside, and the surrogate flags the same case."""
+    from _surrogate_model import built_model
+
+    from fowtwin.engines import constant_schedule
+    from fowtwin.engines import surrogate as sg
+
+    limit, ks, cs = 1.0, 1.0e7, 1.0e6
+    k = (2 * np.pi / 10.6) ** 2 * 686000.0
+    c = 2 * 0.02 * np.sqrt(k * 686000.0)
+    case = Case(
+        _waves(300.0, 0.1, seed=11),
+        constant_schedule([k] * 3, [c] * 3),
+        fidelity="simplified",
+        dt=0.05,
+        name="stops",
+    )
+    engine = _engine(
+        tmp_path_factory, stroke_limit=limit, stop_stiffness=ks, stop_damping=cs
+    )
+    ds = engine.simulate(case)
+    free = sg.simulate(case, model=built_model(), stroke_limit=limit)
+    for n in (1, 2, 3):
+        u = ds[f"SStC{n}_ZQ"].values
+        v = ds[f"SStC{n}_ZQD"].values
+        stop = k * u + c * v - ds[f"SStC{n}_Fzl"].values
+        beyond = np.abs(u) > limit
+        assert beyond.any(), f"TMD {n} never reaches the stops"
+        # bounded near the limit: the penetration of a 686 t mass into a 1e7 N/m stop
+        assert np.abs(u).max() < 1.5 * limit
+        assert np.abs(u).max() < 0.6 * np.abs(free[f"SStC{n}_ZQ"].values).max()
+        spring = -ks * (u - np.sign(u) * limit)
+        outward = np.sign(u) * v > 0
+        model = np.where(beyond, spring - np.where(outward, cs * v, 0.0), 0.0)
+        scale = np.abs(model).max()
+        assert np.abs(stop - model).max() < 0.05 * scale
+        assert np.abs(stop[np.abs(u) < 0.95 * limit]).max() < 0.01 * scale
+    assert sum(free.attrs["stroke_excursions"]) > 0

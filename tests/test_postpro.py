@@ -135,7 +135,13 @@ def _fake_runs(test_ds):
     eta = test_ds["Wave1Elev"].values
     base = lfilter([0.05], [1, -0.95], eta)
     runs = {}
-    for name, gain in (("fixed", 1.0), ("cssc", 1.2), ("fssc", 0.9)):
+    for name, gain in (
+        ("locked", 1.0),
+        ("passive", 1.1),
+        ("cssc", 1.2),
+        ("fssc", 0.9),
+        ("fssc_dswp", 0.8),  # a new detection scheme gets its rows without code
+    ):
         runs[name] = xr.Dataset(
             {
                 "Wave1Elev": ("time", eta, {"units": "m"}),
@@ -154,9 +160,21 @@ def test_response_dataset_ratios_and_table(test_ds):
     )
     assert resp["rao_PtfmPitch"].attrs["units"] == "degree2 m-2"
     ratio = resp["bin_ratio"]
+    assert list(resp["comparison"].values) == [
+        "passive/locked",
+        "cssc/locked",
+        "fssc/locked",
+        "fssc_dswp/locked",
+        "cssc/passive",
+        "fssc/passive",
+        "fssc_dswp/passive",
+        "fssc/cssc",
+    ]
     for comp, expected in (
-        ("cssc/fixed", 1.44),
-        ("fssc/fixed", 0.81),
+        ("passive/locked", 1.21),
+        ("cssc/locked", 1.44),
+        ("fssc/locked", 0.81),
+        ("fssc_dswp/passive", 0.64 / 1.21),
         ("fssc/cssc", 0.81 / 1.44),
     ):
         vals = ratio.sel(comparison=comp).values
@@ -164,8 +182,16 @@ def test_response_dataset_ratios_and_table(test_ds):
         assert finite.size > 10
         np.testing.assert_allclose(finite, expected, rtol=1e-9)
     table = postpro.weighted_table(resp)
-    assert list(table["DOF"]) == ["PtfmHeave", "PtfmPitch", "TwrBsMyt", "Average"]
-    np.testing.assert_allclose(table.drop(columns="DOF").values, 0.81 / 1.44, rtol=1e-9)
+    paper = table[table["comparison"] == "fssc/cssc"]
+    assert list(paper["DOF"]) == ["PtfmHeave", "PtfmPitch", "TwrBsMyt", "Average"]
+    np.testing.assert_allclose(
+        paper.drop(columns=["comparison", "DOF"]).values, 0.81 / 1.44, rtol=1e-9
+    )
+    locked = table[table["comparison"] == "cssc/locked"]
+    np.testing.assert_allclose(
+        locked.drop(columns=["comparison", "DOF"]).values, 1.44, rtol=1e-9
+    )
+    assert len(table) == 4 * resp.sizes["comparison"]
     # each block has its own valid band: the calmer block's band ends at a higher frequency
     valid = np.isfinite(resp["bin_ratio"].sel(comparison="fssc/cssc", dof="PtfmHeave"))
     f_top = [float(resp["bin"][valid.sel(sea_state=s)].max()) for s in ("A", "B")]

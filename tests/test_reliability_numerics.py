@@ -1,9 +1,11 @@
 """Reliability: numerical guards (issue 8).
 
 The surrogate engine refuses schedules it cannot simulate faithfully, naming the case and the
-value: a TMD stiffness K <= 0, a damping ratio zeta = C / (2 sqrt(K m)) outside [0, 1] (eq. 9;
-zeta < 0 is a negative C), and a time step that aliases the fastest mode of the coupled system
-(omega_max dt >= pi). The detectors handle windows with fewer than three waves by the
+value: a TMD stiffness K <= 0, a negative damping (zeta < 0), and a time step that aliases the
+fastest mode of the coupled system (omega_max dt >= pi). Any damping ratio
+zeta = C / (2 sqrt(K m)) >= 0 is accepted: over-damped TMDs are well posed (the study's
+zeta <= 1 is the lookup GA's policy, lookup.zeta_bounds), and a huge damping approaches the
+locked TMDs. The detectors handle windows with fewer than three waves by the
 documented fallback (hold the previous estimate, NaN only before the first estimate, left out
 of eq. 7), so no NaN propagates into an estimate or the GA objective.
 """
@@ -59,15 +61,43 @@ def test_non_positive_stiffness_rejected(model, k):
     assert case.case_id in str(info.value)
 
 
-@pytest.mark.parametrize("zeta", [1.2, 5.0])
-def test_overdamped_tmd_rejected_naming_zeta(model, zeta):
-    case = _case(K0, _c(zeta, K0))
-    with pytest.raises(
-        ValueError, match=r"damping ratio zeta = C/\(2 sqrt\(K m\)\)"
-    ) as info:
-        sur.simulate(case, model=model)
-    msg = str(info.value)
-    assert f"{zeta:.6g}" in msg and "outside [0, 1]" in msg and case.case_id in msg
+def _stroke_std(ds):
+    return float(ds["SStC1_ZQ"].values.std())
+
+
+def test_overdamped_tmd_accepted_and_strokes_shrink(model):
+    runs = {
+        z: sur.simulate(_case(K0, _c(z, K0), duration=120.0), model=model)
+        for z in (1.0, 1.2, 5.0)
+    }
+    for ds in runs.values():
+        assert np.all(np.isfinite(ds["PtfmPitch"].values))
+    assert _stroke_std(runs[5.0]) < _stroke_std(runs[1.2]) < _stroke_std(runs[1.0])
+
+
+def test_huge_damping_approaches_the_locked_tmds(model):
+    """C -> infinity ties the TMD to the hull: the response tends to the locked case's."""
+    from fowtwin.engines import locked_schedule
+
+    t = np.arange(0.0, 300.0 + 1e-9, 0.1)
+    eta = xr.DataArray(
+        np.sin(2 * np.pi * t / 12.0) * np.sin(np.pi * t / 300.0),
+        coords={"time": t},
+        dims="time",
+    )
+    locked = sur.simulate(Case(eta, locked_schedule(), dt=0.1), model=model)
+    heavy = sur.simulate(
+        Case(eta, constant_schedule([K0] * 3, [_c(500.0, K0)] * 3), dt=0.1), model=model
+    )
+    light = sur.simulate(
+        Case(eta, constant_schedule([K0] * 3, [_c(0.1, K0)] * 3), dt=0.1), model=model
+    )
+    scale = np.abs(locked["PtfmPitch"].values - locked["PtfmPitch"].values[0]).max()
+    err_heavy = np.abs(heavy["PtfmPitch"].values - locked["PtfmPitch"].values).max()
+    err_light = np.abs(light["PtfmPitch"].values - locked["PtfmPitch"].values).max()
+    assert err_heavy < 0.02 * scale < err_light
+    assert _stroke_std(heavy) < 1e-3 * _stroke_std(light)
+    np.testing.assert_array_equal(locked["SStC1_ZQ"].values, 0.0)
 
 
 def test_negative_damping_is_zeta_below_zero_rejected(model):
@@ -75,13 +105,13 @@ def test_negative_damping_is_zeta_below_zero_rejected(model):
         sur.simulate(_case(K0, _c(-0.1, K0)), model=model)
 
 
-def test_overdamped_interval_of_a_piecewise_schedule_rejected(model):
-    """One bad interval in the middle of a schedule is enough (and its time is the row's)."""
+def test_overdamped_interval_of_a_piecewise_schedule_accepted(model):
     ks = [[K0] * 3, [2 * K0] * 3, [K0] * 3]
     cs = [[_c(0.1, K0)] * 3, [_c(1.5, 2 * K0)] * 3, [_c(0.1, K0)] * 3]
-    case = _case(make_schedule([0.0, 10.0, 20.0], ks, cs), None)
-    with pytest.raises(ValueError, match="1.5 .*outside"):
-        sur.simulate(case, model=model)
+    ds = sur.simulate(
+        _case(make_schedule([0.0, 10.0, 20.0], ks, cs), None), model=model
+    )
+    assert np.all(np.isfinite(ds["SStC1_ZQ"].values))
 
 
 @pytest.mark.parametrize("zeta", [0.0, 1.0])
@@ -90,13 +120,16 @@ def test_zeta_at_the_bounds_accepted(model, zeta):
     assert np.all(np.isfinite(ds["PtfmPitch"].values))
 
 
-def test_batch_path_checks_zeta_too(model):
-    t = np.arange(0.0, 20.0 + 1e-9, 0.1)
-    eta = xr.DataArray(np.sin(t), coords={"time": t}, dims="time")
+def test_batch_path_accepts_zeta_above_one(model):
+    t = np.arange(0.0, 200.0 + 1e-9, 0.1)
+    eta = xr.DataArray(np.sin(2 * np.pi * t / 10.0), coords={"time": t}, dims="time")
     k = np.full((2, 3), K0)
     c = np.array([[_c(0.2, K0)] * 3, [_c(2.0, K0)] * 3])
-    with pytest.raises(ValueError, match="outside \\[0, 1\\]"):
-        sur.simulate_constant(eta, k, c, model=model, dt=0.1)
+    out = sur.simulate_constant(eta, k, c, model=model, dt=0.1)
+    u = out["SStC1_ZQ"].values
+    assert np.all(np.isfinite(u)) and u[1].std() < u[0].std()
+    with pytest.raises(ValueError, match="damping must be non-negative"):
+        sur.simulate_constant(eta, k, -c, model=model, dt=0.1)
 
 
 def test_dt_aliasing_the_fastest_mode_rejected(model):

@@ -423,3 +423,61 @@ def test_drag_is_relinearised_per_window_of_a_changing_sea(model):
         windowed.PtfmHeave.sel(time=first).std() > whole.PtfmHeave.sel(time=first).std()
     )
     assert "per 300 s window" in windowed.attrs["drag_linearisation"]
+
+
+# --- locked TMDs and the stroke limit --------------------------------------------------------
+
+
+def _burst(duration=600.0, dt=0.1, seed=0):
+    """Broad-band waves for 60 s, then calm: the hull then decays freely."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, duration + dt / 2, dt)
+    eta = sum(
+        0.3 * np.sin(2 * np.pi * t / p + rng.uniform(0, 2 * np.pi))
+        for p in np.linspace(8.0, 30.0, 40)
+    )
+    eta *= np.where(t < 60.0, np.sin(np.pi * t / 60.0) ** 2, 0.0)
+    return xr.DataArray(eta, coords={"time": t}, dims="time", name="Wave1Elev")
+
+
+def test_locked_run_reproduces_the_locked_free_decay_periods(model):
+    """A locked-TMD run's free oscillation after a wave burst has the characterization's
+    free-decay periods (RK4 decay of the hull with the TMD masses riding along)."""
+    from fowtwin.characterization.decay import (
+        free_decay_dataset,
+        zero_upcrossing_period,
+    )
+    from fowtwin.engines import locked_schedule
+
+    out = sg.simulate(Case(_burst(), locked_schedule(), dt=0.05), model=model)
+    assert out.attrs["tmd_locked"] == 1
+    for n in (1, 2, 3):
+        np.testing.assert_array_equal(out[f"SStC{n}_ZQ"].values, 0.0)
+        np.testing.assert_array_equal(out[f"SStC{n}_Fzi"].values, 0.0)
+    decay = free_decay_dataset(
+        model, heave_amplitude=2.0, pitch_amplitude=3.0, duration=600.0, dt=0.02
+    )
+    tail = out["time"].values > 150.0
+    for dof, ch in (("heave", "PtfmHeave"), ("pitch", "PtfmPitch")):
+        x = out[ch].values[tail]
+        period = zero_upcrossing_period(x - x.mean(), 0.05)
+        assert period == pytest.approx(float(decay["period"].sel(dof=dof)), rel=0.01)
+
+
+def test_stroke_limit_excursions_are_flagged(model, caplog):
+    k = (2 * np.pi / 10.0) ** 2 * M_TMD
+    case = Case(
+        random_record(600.0, 0.1, hs=6.3, tp=10.0),
+        constant_schedule([k] * 3, [2 * 0.02 * np.sqrt(k * M_TMD)] * 3),
+        dt=0.1,
+    )
+    free = sg.simulate(case, model=model)
+    peak = float(np.abs(free["SStC1_ZQ"].values).max())
+    with caplog.at_level("WARNING"):
+        flagged = sg.simulate(case, model=model, stroke_limit=0.5 * peak)
+    assert flagged.attrs["stroke_limit_m"] == pytest.approx(0.5 * peak)
+    assert flagged.attrs["stroke_excursions"][0] > 0
+    assert flagged.attrs["stroke_max_m"][0] == pytest.approx(peak)
+    assert "no end stops" in caplog.text
+    calm = sg.simulate(case, model=model, stroke_limit=2 * peak)
+    assert calm.attrs["stroke_excursions"] == [0, 0, 0]

@@ -284,24 +284,25 @@ def _check_lookup_schedule(config):
             f"waves.seeds {seeds} (the lookup runs on those block trains)"
         )
     lo, hi = lookup.get("zeta_bounds", [0.0, 1.0])
-    if not 0 <= lo < hi <= 1:
+    if not 0 <= lo < hi:
         yield (
-            f"config key 'lookup.zeta_bounds': bad value {[lo, hi]!r}: need 0 <= low < high <= 1"
+            f"config key 'lookup.zeta_bounds': bad value {[lo, hi]!r}: need 0 <= low < high "
+            "(the paper's policy is [0, 1]; the engines accept any zeta >= 0)"
         )
     sched = config.get("schedule", {})
-    fixed = sched.get("fixed_sea_state")
-    if fixed is not None and fixed not in config.get("sea_states", {}):
+    passive = sched.get("passive_sea_state")
+    if passive is not None and passive not in config.get("sea_states", {}):
         yield (
-            f"config key 'schedule.fixed_sea_state': bad value {fixed!r}: not a defined sea "
-            f"state; defined: {sorted(config.get('sea_states', {}))}"
+            f"config key 'schedule.passive_sea_state': bad value {passive!r}: not a defined "
+            f"sea state; defined: {sorted(config.get('sea_states', {}))}"
         )
     schemes = set(config.get("detection", {}).get("schemes", {}))
     for c in sched.get("controllers", []):
         need = "cssc" if c == "pssc" else c
-        if c != "fixed" and need not in schemes:
+        if c not in ("locked", "passive") and need not in schemes:
             yield (
-                f"config key 'schedule.controllers': bad value {c!r}: needs detection.schemes."
-                f"{need} (defined schemes: {sorted(schemes)})"
+                f"config key 'schedule.controllers': bad value {c!r}: not locked or passive, "
+                f"so it needs detection.schemes.{need} (defined schemes: {sorted(schemes)})"
             )
 
 

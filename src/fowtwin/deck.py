@@ -2,9 +2,10 @@
 ``rosco``).
 
 Locating: :func:`base_deck_dir`, :func:`deck_file`, :func:`rosco_discon_library`. Reading:
-:func:`read_deck` (the parts the surrogate's model builder needs) and the one reader of the
-hull TMD positions, :func:`read_stc_positions` (used by the model builder and the OpenFAST deck
-writer alike).
+:func:`read_deck` (the parts the surrogate's model builder needs) and the one reader of StC
+input files, :func:`read_stc_values`, behind the hull TMD positions
+(:func:`read_stc_positions`, used by the model builder and the OpenFAST deck writer alike)
+and the TMDs' end-stop positions (:func:`stc_stop_positions`, the default stroke limit).
 
 The deck and ROSCO's controller library are found through the ``rosco`` distribution's
 metadata (its list of installed files), without importing rosco: importing its toolbox
@@ -36,8 +37,11 @@ __all__ = [
     "rosco_discon_library",
     "DEFAULT_STC_FILES",
     "default_stc_files",
+    "STC_TEMPLATE",
     "read_deck",
     "read_stc_positions",
+    "read_stc_values",
+    "stc_stop_positions",
 ]
 
 #: Path of the base deck inside the ``rosco`` distribution.
@@ -208,6 +212,45 @@ def default_stc_files(deck_dir=None):
     )
 
 
+def read_stc_values(path, keys):
+    """Values of named inputs of a ServoDyn StC input file (``value  Name - comment`` lines).
+
+    Parameters
+    ----------
+    path : path-like
+        The StC file.
+    keys : sequence of str
+        Input names, e.g. ``StC_P_X`` or ``StC_Z_PSP``.
+
+    Returns
+    -------
+    dict
+        Name -> float.
+
+    Raises
+    ------
+    DeckError
+        If the file does not exist or lacks a key (or its value is not a number).
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise DeckError(f"StC file {str(path)!r} does not exist")
+    values = {}
+    for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
+        parts = line.split()
+        if len(parts) >= 2 and parts[1] in keys:
+            try:
+                values[parts[1]] = float(parts[0])
+            except ValueError as err:
+                raise DeckError(
+                    f"StC file {str(path)!r}: {parts[1]} = {parts[0]!r} is not a number"
+                ) from err
+    missing = sorted(set(keys) - set(values))
+    if missing:
+        raise DeckError(f"StC file {str(path)!r} lacks {missing}")
+    return values
+
+
 def read_stc_positions(stc_files=None, deck_dir=None):
     """At-rest positions of the three hull TMDs, read from ServoDyn StC input files.
 
@@ -237,18 +280,44 @@ def read_stc_positions(stc_files=None, deck_dir=None):
         raise DeckError(
             f"need one StC file per hull TMD ({len(DEFAULT_STC_FILES)}), got {len(files)}"
         )
-    out = []
-    for path in files:
-        values = {}
-        for line in path.read_text(encoding="utf-8", errors="replace").splitlines():
-            parts = line.split()
-            if len(parts) >= 2 and parts[1] in _STC_KEYS:
-                values[parts[1]] = float(parts[0])
-        missing = sorted(set(_STC_KEYS) - set(values))
-        if missing:
-            raise DeckError(f"StC file {str(path)!r} lacks {missing}")
-        out.append([values[k] for k in _STC_KEYS])
-    return np.array(out, dtype=float)
+    out = [read_stc_values(path, _STC_KEYS) for path in files]
+    return np.array([[v[k] for k in _STC_KEYS] for v in out], dtype=float)
+
+
+#: fowtwin's StC template of the hull TMDs (package data, written into every case deck).
+STC_TEMPLATE = Path(__file__).parent / "openfast_templates" / "hull_tmd_StC.dat"
+
+
+def stc_stop_positions(path=None):
+    """The vertical end-stop positions of an StC file: ``(StC_Z_PSP, StC_Z_NSP)``. [m]
+
+    The default stroke limit (``tmd.stroke_limit_m: null``) is the stop position of
+    fowtwin's StC template :data:`STC_TEMPLATE`, the stops every generated deck writes.
+
+    Parameters
+    ----------
+    path : path-like, optional
+        StC file (default :data:`STC_TEMPLATE`).
+
+    Returns
+    -------
+    tuple of float
+        Positive and negative stop positions (PSP > 0 > NSP). [m]
+
+    Raises
+    ------
+    DeckError
+        If the file lacks them or they do not bracket 0.
+    """
+    path = STC_TEMPLATE if path is None else Path(path)
+    v = read_stc_values(path, ("StC_Z_PSP", "StC_Z_NSP"))
+    psp, nsp = v["StC_Z_PSP"], v["StC_Z_NSP"]
+    if not psp > 0 > nsp:
+        raise DeckError(
+            f"StC file {str(path)!r}: stops StC_Z_PSP = {psp} m, StC_Z_NSP = {nsp} m must "
+            "bracket the rest position (PSP > 0 > NSP)"
+        )
+    return psp, nsp
 
 
 def read_deck(deck_dir=None):

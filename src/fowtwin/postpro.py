@@ -37,6 +37,7 @@ from fowtwin.waves import spectral_estimate
 __all__ = [
     "bin_areas",
     "bin_ratio",
+    "comparisons",
     "block_spans",
     "energy_weighted_mean",
     "height_period_fit",
@@ -253,12 +254,42 @@ def energy_weighted_mean(ratio, period, *, axis=-1):
 #: Degrees of freedom compared in figs 15-18 and Table 7 (OpenFAST channel names).
 DOFS = ("PtfmHeave", "PtfmPitch", "TwrBsMyt")
 
-#: Controller comparisons of figs 16 and 18: (name, numerator, denominator).
-COMPARISONS = (
-    ("cssc/fixed", "cssc", "fixed"),
-    ("fssc/fixed", "fssc", "fixed"),
-    ("fssc/cssc", "fssc", "cssc"),
-)
+#: Baselines every other controller is compared with ("v. locked", "v. passive").
+BASELINES = ("locked", "passive")
+
+#: The reference study's own comparison (its Table 7 and fig. 18), when both are run.
+PAPER_COMPARISON = ("fssc/cssc", "fssc", "cssc")
+
+
+def comparisons(controllers):
+    """Controller comparisons of figs 16, 18 and Table 7: (name, numerator, denominator).
+
+    Every controller against each baseline of :data:`BASELINES` that is run (``passive``
+    also against ``locked``), then the study's FSSC/CSSC; generic over the controllers, so
+    a new detection scheme gets its rows.
+
+    Parameters
+    ----------
+    controllers : sequence of str
+
+    Returns
+    -------
+    list of tuple
+        ``("cssc/locked", "cssc", "locked")``, ...
+    """
+    out = []
+    for base in BASELINES:
+        if base not in controllers:
+            continue
+        out += [
+            (f"{c}/{base}", c, base)
+            for c in controllers
+            if c not in (base, *BASELINES[: BASELINES.index(base)])
+        ]
+    _, a, b = PAPER_COMPARISON
+    if a in controllers and b in controllers:
+        out.append(PAPER_COMPARISON)
+    return out
 
 
 def response_dataset(
@@ -277,7 +308,7 @@ def response_dataset(
     weighted response and the equally weighted wave elevation are analysed over the span where
     the block's weight is positive (after ``skip_s`` of start-up transient), giving the RAO of
     :func:`response_operator`, the bin areas of :func:`bin_areas` on bins of ``bin_width``, and
-    the ratios of :data:`COMPARISONS` for the controllers present.
+    the ratios of :func:`comparisons` of the controllers present.
 
     Parameters
     ----------
@@ -318,9 +349,7 @@ def response_dataset(
     edges = np.arange(0.0, freq[-1] + bin_width, bin_width)
     centres = 0.5 * (edges[1:] + edges[:-1])
     areas = bin_areas(freq, r, edges)
-    present = [
-        (n, a, b) for n, a, b in COMPARISONS if a in controllers and b in controllers
-    ]
+    present = comparisons(controllers)
     ratios = np.array(
         [
             bin_ratio(areas[controllers.index(a)], areas[controllers.index(b)])
@@ -427,36 +456,48 @@ def _square(units):
     return " ".join(out)
 
 
-def weighted_table(responses, *, comparison="fssc/cssc"):
-    """Energy-weighted averages of a bin ratio per sea state and DOF, with averages (Table 7).
+def weighted_table(responses, *, comparisons=None):
+    """Energy-weighted averages of bin ratios per sea state and DOF, with averages (Table 7).
 
     Parameters
     ----------
     responses : xarray.Dataset
         From :func:`response_dataset`.
-    comparison : str
-        Which ratio to average (the study's Table 7 is FSSC/CSSC).
+    comparisons : sequence of str, optional
+        Which ratios (default: all of the dataset's, i.e. every controller v. ``locked`` and
+        v. ``passive`` and the study's FSSC/CSSC).
 
     Returns
     -------
     pandas.DataFrame
-        Rows = DOFs plus ``Average``; columns = sea states plus ``Average`` (plain means of the
-        weighted values, as the study's row and column averages).
+        Columns ``comparison``, ``DOF``, the sea states and ``Average``; per comparison one
+        row per DOF plus ``Average`` (plain means of the weighted values, as the study's row
+        and column averages).
     """
     import pandas as pd
 
-    ratio = (
-        responses["bin_ratio"]
-        .sel(comparison=comparison)
-        .transpose("dof", "sea_state", "bin")
-    )
-    values = energy_weighted_mean(ratio.values, responses["bin_period"].values, axis=-1)
-    df = pd.DataFrame(
-        values, index=list(ratio["dof"].values), columns=list(ratio["sea_state"].values)
-    )
-    df["Average"] = df.mean(axis=1)
-    df.loc["Average"] = df.mean(axis=0)
-    return df.rename_axis("DOF").reset_index()
+    names = list(responses["comparison"].values) if comparisons is None else comparisons
+    frames = []
+    for comp in names:
+        ratio = (
+            responses["bin_ratio"]
+            .sel(comparison=comp)
+            .transpose("dof", "sea_state", "bin")
+        )
+        values = energy_weighted_mean(
+            ratio.values, responses["bin_period"].values, axis=-1
+        )
+        df = pd.DataFrame(
+            values,
+            index=list(ratio["dof"].values),
+            columns=list(ratio["sea_state"].values),
+        )
+        df["Average"] = df.mean(axis=1)
+        df.loc["Average"] = df.mean(axis=0)
+        df = df.rename_axis("DOF").reset_index()
+        df.insert(0, "comparison", comp)
+        frames.append(df)
+    return pd.concat(frames, ignore_index=True)
 
 
 def steepness_dataset(test, *, window=50):

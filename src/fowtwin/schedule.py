@@ -2,16 +2,23 @@
 
 Every controller holds K and C piecewise constant between updates:
 
-* ``fixed``: one K and C for the whole test, the design tuning of one sea-state block (K from
-  the block's T_e by eq. 8 and the block's lookup C).
-* ``pssc`` / ``cssc`` / ``fssc``: at each detector update, the target TMD frequency is the
+* ``locked`` (a :data:`BASELINES` controller): the TMDs locked to the hull for the whole
+  test, their only influence is their mass (the reference study's "fixed" case,
+  :func:`fowtwin.engines.locked_schedule`); the baseline of every "v. locked" ratio.
+* ``passive`` (a :data:`BASELINES` controller): one K and C for the whole test, the design
+  tuning of one sea-state block (``schedule.passive_sea_state``): K commanded for the block's
+  T_e through the calibration and C = 2ζ√(K m) with the block's lookup ζ.
+* every other controller is a detector (``pssc``, ``cssc``, ``fssc``, or any detection scheme
+  that writes ``Te_detected``): at each detector update the target TMD frequency is the
   detected wave frequency f_e = 1/T_e; K follows from it (eq. 8 through the calibration),
   the damping ratio ζ is read off the lookup table at T_e (interpolated between sea-state
   blocks) and C = 2ζ√(K m) (eq. 9) with the commanded K.
 
 The per-TMD calibration f0 = a·k^b (eq. 10, Table 5) maps the target frequency to the
 stiffness command of each TMD: k_i = (f0 / a_i)^(1/b_i). With the ideal calibration
-a = 1/(2π√m), b = 1/2 this is exactly eq. 8. The equations themselves live in
+a = 1/(2π√m), b = 1/2 this is exactly eq. 8. The lookup GA evaluates each ζ at this same
+commanded K (:func:`fowtwin.lookup.commanded_stiffness`), so a schedule's C equals Table 4's
+C at each block's T_e whatever the calibration. The equations themselves live in
 :mod:`fowtwin.tmd` (:func:`~fowtwin.tmd.stiffness_command`,
 :func:`~fowtwin.tmd.damping_from_ratio`, :func:`~fowtwin.tmd.ideal_calibration`); this module
 only reads the calibration file (:func:`read_calibration`) and builds the schedules.
@@ -21,32 +28,39 @@ from __future__ import annotations
 
 import numpy as np
 
-from fowtwin.engines import TMDS, make_schedule
-from fowtwin.lookup import interpolate_zeta
-from fowtwin.tmd import damping_from_ratio, stiffness_command
+from fowtwin.engines import TMDS, locked_schedule, make_schedule
+from fowtwin.lookup import commanded_stiffness, interpolate_zeta
+from fowtwin.tmd import damping_from_ratio
 
 __all__ = [
-    "CONTROLLERS",
+    "BASELINES",
     "controller_schedule",
+    "is_detector",
     "read_calibration",
     "schedule_on_grid",
 ]
 
-#: Controller names: the fixed design tuning and the three detectors.
-CONTROLLERS = ("fixed", "pssc", "cssc", "fssc")
+#: The controllers that use no detector: TMDs locked (the study's "fixed" case) and the
+#: passive design tuning. Every other controller name is a detection scheme.
+BASELINES = ("locked", "passive")
+
+
+def is_detector(controller):
+    """True if ``controller`` retunes from a detector (any name but :data:`BASELINES`)."""
+    return controller not in BASELINES
 
 
 def controller_schedule(
-    controller, lookup, *, calibration, mass, detection=None, fixed_sea_state=None
+    controller, lookup, *, calibration, mass, detection=None, passive_sea_state=None
 ):
     """K(t), C(t) of the three TMDs for one controller.
 
     Parameters
     ----------
     controller : str
-        One of :data:`CONTROLLERS`.
+        ``locked``, ``passive`` or the name of a detector controller.
     lookup : xarray.Dataset
-        Damping lookup (``Te``, ``damping`` on ``sea_state``; :func:`fowtwin.lookup.lookup_table`).
+        Damping lookup (``Te``, ``zeta`` on ``sea_state``; :func:`fowtwin.lookup.lookup_table`).
     calibration : Mapping
         ``a`` and ``b``, one per TMD or one for all (see
         :func:`fowtwin.tmd.calibrated_frequency`, eq. 10).
@@ -55,8 +69,8 @@ def controller_schedule(
     detection : xarray.Dataset, optional
         Detector output (``Te_detected`` on ``time`` = update instants); required for the
         detector controllers.
-    fixed_sea_state : str, optional
-        Block whose tuning the ``fixed`` controller keeps; required for ``fixed``. The
+    passive_sea_state : str, optional
+        Block whose tuning the ``passive`` controller keeps; required for ``passive``. The
         detector controllers also start from it until their detector has a first estimate
         (before the first update, or while its window holds too few waves); without it they
         start from their first estimate.
@@ -64,61 +78,72 @@ def controller_schedule(
     Returns
     -------
     xarray.Dataset
-        ``stiffness`` and ``damping`` on (``time``, ``tmd``) from :func:`fowtwin.engines.make_schedule`,
-        plus ``Te`` [s] and ``target_frequency`` [Hz] on ``time``.
+        ``stiffness``, ``damping`` on (``time``, ``tmd``) and ``locked`` from
+        :func:`fowtwin.engines.make_schedule` (:func:`fowtwin.engines.locked_schedule` for
+        ``locked``), plus ``Te`` [s] and ``target_frequency`` [Hz] on ``time`` (NaN when
+        locked).
 
     Raises
     ------
     ValueError
-        For an unknown controller, a missing input, or a non-finite detected period.
+        For a missing input, a passive sea state not in the lookup, or a non-finite detected
+        period.
     """
-    if controller not in CONTROLLERS:
-        raise ValueError(f"unknown controller {controller!r}; known: {CONTROLLERS}")
-    if controller == "fixed":
-        if fixed_sea_state is None:
-            raise ValueError("the fixed controller needs fixed_sea_state (e.g. 'SS2')")
-        if fixed_sea_state not in lookup["sea_state"].values:
+    if controller == "locked":
+        sched = locked_schedule()
+        te = np.array([np.nan])
+        return _finish(sched, te, te.copy(), controller)
+    if passive_sea_state is not None and (
+        passive_sea_state not in lookup["sea_state"].values
+    ):
+        raise ValueError(
+            f"passive_sea_state {passive_sea_state!r} is not in the lookup table "
+            f"{list(lookup['sea_state'].values)}"
+        )
+    if controller == "passive":
+        if passive_sea_state is None:
             raise ValueError(
-                f"fixed_sea_state {fixed_sea_state!r} is not in the lookup table "
-                f"{list(lookup['sea_state'].values)}"
+                "the passive controller needs passive_sea_state (e.g. 'SS2')"
             )
         t = np.array([0.0])
-        te = np.array([float(lookup["Te"].sel(sea_state=fixed_sea_state))])
+        te = np.array([float(lookup["Te"].sel(sea_state=passive_sea_state))])
     else:
-        if detection is None:
-            raise ValueError(f"controller {controller!r} needs the detector output")
-        t = detection["time"].values.astype(float)
-        te = detection["Te_detected"].values.astype(float)
-        valid = np.isfinite(te)
-        if not valid.any():
-            raise ValueError(
-                f"the detector of {controller!r} produced no estimate at all"
-            )
-        first = int(np.argmax(valid))
-        if not valid[first:].all() or np.any(te[valid] <= 0):
-            raise ValueError(
-                f"detected periods of {controller!r} must be positive and finite after the "
-                "first estimate"
-            )
-        # until the detector has its first estimate the TMDs keep the design tuning
-        start_te = (
-            float(lookup["Te"].sel(sea_state=fixed_sea_state))
-            if fixed_sea_state
-            else te[first]
-        )
-        te[:first] = start_te
-        if t[0] > 0:
-            t = np.concatenate([[0.0], t])
-            te = np.concatenate([[start_te], te])
-    f0 = 1.0 / te
-    a, b = (
-        np.broadcast_to(np.asarray(calibration[key], dtype=float), len(TMDS))
-        for key in ("a", "b")
-    )
-    k = stiffness_command(f0, a, b)
+        t, te = _detected_periods(controller, detection, lookup, passive_sea_state)
+    k = commanded_stiffness(te, calibration)
     zeta = interpolate_zeta(te, lookup)
     c = damping_from_ratio(zeta[:, None], k, mass)
-    sched = make_schedule(t, k, c)
+    return _finish(make_schedule(t, k, c), te, 1.0 / te, controller)
+
+
+def _detected_periods(controller, detection, lookup, passive_sea_state):
+    """Update instants and tuned periods (n,) of a detector controller [s]."""
+    if detection is None:
+        raise ValueError(f"controller {controller!r} needs the detector output")
+    t = detection["time"].values.astype(float)
+    te = detection["Te_detected"].values.astype(float)
+    valid = np.isfinite(te)
+    if not valid.any():
+        raise ValueError(f"the detector of {controller!r} produced no estimate at all")
+    first = int(np.argmax(valid))
+    if not valid[first:].all() or np.any(te[valid] <= 0):
+        raise ValueError(
+            f"detected periods of {controller!r} must be positive and finite after the "
+            "first estimate"
+        )
+    # until the detector has its first estimate the TMDs keep the design tuning
+    start_te = (
+        float(lookup["Te"].sel(sea_state=passive_sea_state))
+        if passive_sea_state
+        else te[first]
+    )
+    te[:first] = start_te
+    if t[0] > 0:
+        t = np.concatenate([[0.0], t])
+        te = np.concatenate([[start_te], te])
+    return t, te
+
+
+def _finish(sched, te, f0, controller):
     sched["Te"] = (
         "time",
         te,
@@ -200,7 +225,7 @@ def run_case(test, schedule, *, fidelity, dt, name):
     elevation = test["Wave1Elev"].copy()
     return Case(
         elevation=elevation,
-        schedule=schedule[["stiffness", "damping"]],
+        schedule=schedule[["stiffness", "damping", "locked"]],
         fidelity=fidelity,
         dt=dt,
         name=name,

@@ -461,6 +461,25 @@ properties:
         description: >
           StC input files giving the at-rest positions (StC_P_X/Y/Z) of TMDs 1..3; null = the
           deck's StC-Force-Col1..3.dat next to the base deck folder
+      stroke_limit_m:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: >
+          L, TMD stroke limit: end stops at +-L from the rest position [m]; null = the stop
+          positions StC_Z_PSP/NSP of fowtwin's StC template (openfast_templates/hull_tmd_StC.dat,
+          10 m: the column keel). OpenFAST decks write real stops there; the surrogate (no
+          stops) flags every excursion past it; the lookup GA penalises P(|x| > L)
+      stop_stiffness:
+        type: number
+        minimum: 0
+        default: 1.0e+7
+        description: end-stop spring stiffness StC_Z_KS of the OpenFAST decks [N m-1] (0 = inactive stops)
+      stop_damping:
+        type: number
+        minimum: 0
+        default: 1.0e+6
+        description: end-stop damping StC_Z_CS of the OpenFAST decks, acting while moving into a stop [N s m-1]
 
   characterization:
     type: object
@@ -650,7 +669,17 @@ properties:
       zeta_bounds:
         $ref: "#/$defs/bounds"
         default: [0.0, 1.0]
-        description: bounds of the damping ratio zeta [-] (the study keeps it underdamped, 0..1)
+        description: >
+          bounds of the damping ratio zeta [-], a design policy (the study keeps the TMDs
+          underdamped, [0, 1]); the engines accept any zeta >= 0, so the upper bound may exceed 1
+      stroke_exceedance:
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+        default: 0.001
+        description: >
+          allowed probability P(|x| > tmd.stroke_limit_m) of the predicted (Gaussian) stroke;
+          beyond it the lookup fitness is multiplied by P / stroke_exceedance [-]
       weights:
         type: object
         minProperties: 1
@@ -677,13 +706,19 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [fixed, pssc, cssc, fssc]}
-        default: [fixed, cssc, fssc]
-        description: controllers simulated for every test
-      fixed_sea_state:
+        items: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
+        default: [locked, passive, pssc, cssc, fssc]
+        description: >
+          controllers simulated for every test: locked (TMDs locked, only their mass acts:
+          the study's "fixed" case and the baseline of every ratio), passive (the design
+          tuning of passive_sea_state for the whole test), pssc, or a detection scheme of
+          detection.schemes (cssc, fssc, ...)
+      passive_sea_state:
         type: string
         default: SS2
-        description: sea-state block whose lookup tuning the fixed controller keeps
+        description: >
+          sea-state block whose lookup tuning the passive controller keeps for the whole test
+          (the design sea state); the detector controllers start from it
       calibration:
         enum: [characterization, ideal]
         default: characterization

@@ -75,6 +75,7 @@ SStC3_Fzl: {units: N, long_name: force of hull TMD 3 on the platform along its a
 # --- TMD schedules -------------------------------------------------------------------------
 stiffness: {units: N m-1, long_name: TMD spring stiffness}
 damping: {units: N s m-1, long_name: TMD damping coefficient}
+locked: {units: "1", long_name: "1 = TMDs locked to the hull for the whole run (their only influence is their mass; stiffness and damping NaN)"}
 
 # --- genetic algorithm checkpoints (fowtwin.ga; results/ga/{problem}/gen{g:03d}.nc) ---------
 rank: {units: "1", long_name: "hall-of-fame rank (0 = best)"}
@@ -140,6 +141,9 @@ wave: {units: "1", long_name: "index of a zero up-crossing wave"}
 comparison: {units: "1", long_name: "controller comparison dA1/dA2, e.g. fssc/cssc"}
 Te: {units: s, long_name: "wave period the TMDs are tuned to (zero up-crossing T1/3)"}
 zeta: {units: "1", long_name: "TMD damping ratio (eq. 9)"}
+evaluation: {units: "1", long_name: "index of an individual the lookup GA evaluated (sorted by zeta)"}
+landscape_zeta: {units: "1", long_name: "damping ratio zeta of an individual the lookup GA evaluated (NaN = padding)"}
+landscape_fitness: {units: "1", long_name: "lookup-GA fitness of that individual (NaN = padding)"}
 
 # --- surrogate model (fowtwin.model.build; results/model/surrogate.nc) ----------------------
 # Unit convention of the hull quantities on `dof` = (surge, heave, pitch), whose coordinates

@@ -4,6 +4,7 @@
 
 localrules:
     postpro_outputs,
+    control_cost,
     postpro,
 
 
@@ -50,7 +51,7 @@ rule postpro_outputs:
     input:
         responses=f"results/postpro/responses_{FIG_TEST}.nc",
         test=f"results/waves/test_{FIG_TEST}.nc",
-        fixed=f"results/runs/fixed_{FIG_TEST}.nc",
+        locked=f"results/runs/locked_{FIG_TEST}.nc",
     output:
         steepness=f"results/postpro/steepness_{FIG_TEST}.nc",
         csv=report(
@@ -71,7 +72,7 @@ rule postpro_outputs:
             category="Post-processing",
         ),
         fig16=report(
-            "results/figures/fig16_ratio_vs_fixed.png",
+            "results/figures/fig16_ratio_vs_baselines.png",
             caption="../report/fig16.rst",
             category="Post-processing",
         ),
@@ -81,7 +82,7 @@ rule postpro_outputs:
             category="Post-processing",
         ),
         fig18=report(
-            "results/figures/fig18_fssc_vs_cssc.png",
+            "results/figures/fig18_ratio_squares.png",
             caption="../report/fig18.rst",
             category="Post-processing",
         ),
@@ -94,6 +95,37 @@ rule postpro_outputs:
         "../../scripts/postpro_outputs.py"
 
 
+# What control costs (stroke against the stops, damper power, retuning): one table over
+# every controller and test.
+rule control_cost:
+    input:
+        runs=expand(
+            "results/runs/{controller}_{test}.nc", controller=CONTROLLERS, test=TESTS
+        ),
+        schedules=expand(
+            "results/schedules/{controller}_{test}.nc",
+            controller=CONTROLLERS,
+            test=TESTS,
+        ),
+    output:
+        csv=report(
+            "results/tables/control_cost.csv",
+            caption="../report/control_cost.rst",
+            category="Post-processing",
+        ),
+        md="results/tables/control_cost.md",
+        provenance="results/tables/control_cost.provenance.yaml",
+    log:
+        "logs/postpro/control_cost.log",
+    params:
+        cases=[[c, t] for c in CONTROLLERS for t in TESTS],
+        stroke_limit=fw.stroke_limit(config),
+        skip_s=config["postpro"]["skip_s"],
+        provenance=prov("schedule.controllers", "tmd.stroke_limit_m", "postpro.skip_s"),
+    script:
+        "../../scripts/control_cost.py"
+
+
 rule postpro:
     input:
         expand("results/postpro/responses_{test}.nc", test=TESTS),
@@ -103,3 +135,4 @@ rule postpro:
             ext=["csv", "md", "provenance.yaml"],
         ),
         rules.postpro_outputs.output,
+        rules.control_cost.output,

@@ -13,15 +13,11 @@ rule tmd_schedule:
         test="results/waves/test_{test}.nc",
         lookup="results/lookup/lookup.nc",
         detection=lambda w: (
-            []
-            if w.controller == "fixed"
-            else [f"results/detection/{w.controller}_{w.test}.nc"]
-        ),
-        calibration=(
-            ["results/characterization/tmd_sid.nc"]
-            if config["schedule"]["calibration"] == "characterization"
+            [f"results/detection/{w.controller}_{w.test}.nc"]
+            if fw.is_detector(w.controller)
             else []
         ),
+        calibration=list(fw.calibration_inputs(config).values()),
     output:
         schedule="results/schedules/{controller}_{test}.nc",
         case="results/cases/{controller}_{test}.nc",
@@ -30,10 +26,10 @@ rule tmd_schedule:
     params:
         controller=lambda w: w.controller,
         mass=config["tmd"]["mass"],
-        fixed_sea_state=config["schedule"]["fixed_sea_state"],
+        passive_sea_state=config["schedule"]["passive_sea_state"],
         run=config["runs"],
         provenance=prov(
-            "tmd.mass", "schedule.fixed_sea_state", "schedule.calibration", "runs"
+            "tmd.mass", "schedule.passive_sea_state", "schedule.calibration", "runs"
         ),
     script:
         "../../scripts/schedule_controller.py"

@@ -2,7 +2,10 @@
 
 A :class:`Case` is one simulation request: the wave elevation at the platform, a TMD
 schedule (stiffness and damping of each of the three hull TMDs, piecewise constant between
-controller updates), the fidelity, and the time step.
+controller updates), the fidelity, and the time step. A schedule from :func:`locked_schedule`
+(``locked`` = 1) holds the TMDs locked to the hull for the whole run: their only influence is
+their mass (the reference study's "fixed" case); both engines simulate it exactly (no spring
+stands in for the lock).
 
 :func:`get_engine` ``(name, **settings)`` returns an engine object; every engine has
 
@@ -42,6 +45,7 @@ __all__ = [
     "check_settings",
     "constant_schedule",
     "get_engine",
+    "locked_schedule",
     "make_schedule",
 ]
 
@@ -170,7 +174,8 @@ def make_schedule(time, stiffness, damping):
     Returns
     -------
     xarray.Dataset
-        ``stiffness`` and ``damping`` on dims (``time``, ``tmd``).
+        ``stiffness`` and ``damping`` on dims (``time``, ``tmd``) and ``locked`` = 0 (the
+        TMDs move; see :func:`locked_schedule`).
 
     Raises
     ------
@@ -184,10 +189,51 @@ def make_schedule(time, stiffness, damping):
     if t[0] != 0 or np.any(np.diff(t) <= 0):
         raise ValueError("schedule times must start at 0 s and increase strictly")
     check_gains(k, c)
+    return _schedule_dataset(t, k, c, locked=False)
+
+
+def locked_schedule():
+    """The schedule of TMDs locked to the hull for the whole run (``locked`` = 1).
+
+    A locked TMD has no spring or damper: its only influence on the dynamics is its mass,
+    which rides with the hull (the reference study's "fixed" case). ``stiffness`` and
+    ``damping`` are NaN (nothing is commanded).
+
+    Returns
+    -------
+    xarray.Dataset
+        As :func:`make_schedule`, one row at 0 s.
+    """
+    nan = np.full((1, len(TMDS)), np.nan)
+    return _schedule_dataset(np.array([0.0]), nan, nan.copy(), locked=True)
+
+
+def _schedule_dataset(t, k, c, *, locked):
     return xr.Dataset(
-        {"stiffness": (("time", "tmd"), k), "damping": (("time", "tmd"), c)},
+        {
+            "stiffness": (("time", "tmd"), k),
+            "damping": (("time", "tmd"), c),
+            "locked": ((), np.int8(locked)),
+        },
         coords={"time": t, "tmd": np.array(TMDS)},
     )
+
+
+def schedule_is_locked(schedule):
+    """True if ``schedule`` (a :func:`make_schedule`/:func:`locked_schedule` dataset) locks
+    the TMDs; a dataset without ``locked`` is an error.
+
+    Raises
+    ------
+    ValueError
+        If the dataset has no ``locked`` variable.
+    """
+    if "locked" not in schedule.variables:
+        raise ValueError(
+            "TMD schedule lacks the 'locked' flag (build it with make_schedule or "
+            "locked_schedule)"
+        )
+    return bool(int(schedule["locked"].values))
 
 
 def constant_schedule(stiffness, damping):
@@ -205,7 +251,7 @@ class Case:
         Wave elevation at the platform centre on a uniform ``time`` coordinate starting at 0
         (``Wave1Elev``). [m]
     schedule : xarray.Dataset
-        TMD schedule from :func:`make_schedule`.
+        TMD schedule from :func:`make_schedule` or :func:`locked_schedule`.
     fidelity : {"full", "simplified"}
         Model fidelity.
     dt : float
@@ -243,6 +289,11 @@ class Case:
             )
 
     @property
+    def locked(self):
+        """True if the TMDs are locked to the hull for the whole run (:func:`locked_schedule`)."""
+        return schedule_is_locked(self.schedule)
+
+    @property
     def tmax(self):
         """Simulated time [s]."""
         return float(
@@ -262,6 +313,8 @@ class Case:
         ):
             h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
         h.update(f"{self.fidelity}|{self.dt!r}|{self.tmax!r}".encode())
+        if self.locked:
+            h.update(b"|locked")
         return h.hexdigest()[:16]
 
 
@@ -275,7 +328,7 @@ def case_to_dataset(case):
     """A :class:`Case` as a Dataset for ``results/cases/{case}.nc``.
 
     Layout: ``Wave1Elev`` [m] on ``time`` [s]; ``stiffness`` [N m-1] and ``damping``
-    [N s m-1] on (``schedule_time`` [s], ``tmd``); attrs ``fidelity``, ``dt`` [s],
+    [N s m-1] on (``schedule_time`` [s], ``tmd``); ``locked`` (1 = TMDs locked); attrs ``fidelity``, ``dt`` [s],
     ``duration`` [s] (absent = the record length), ``case_name`` and ``case_id`` (a check
     on reading).
 
@@ -293,6 +346,7 @@ def case_to_dataset(case):
             "Wave1Elev": ("time", np.asarray(case.elevation.values, dtype=float)),
             "stiffness": ((SCHEDULE_TIME, "tmd"), sched["stiffness"].values),
             "damping": ((SCHEDULE_TIME, "tmd"), sched["damping"].values),
+            "locked": ((), np.int8(case.locked)),
         },
         coords={
             "time": np.asarray(case.elevation["time"].values, dtype=float),
@@ -320,18 +374,21 @@ def case_from_dataset(ds):
         If a variable or attribute is missing, or the stored ``case_id`` does not match the
         data (the file was edited or corrupted).
     """
-    names = ("Wave1Elev", "stiffness", "damping")
+    names = ("Wave1Elev", "stiffness", "damping", "locked")
     missing = [v for v in names if v not in ds.variables]
     missing += [a for a in ("fidelity", "dt") if a not in ds.attrs]
     if missing:
         raise ValueError(
             f"case dataset lacks {missing} (write it with case_to_dataset)"
         )
-    schedule = make_schedule(
-        ds[SCHEDULE_TIME].values,
-        ds["stiffness"].transpose(SCHEDULE_TIME, "tmd").sel(tmd=list(TMDS)).values,
-        ds["damping"].transpose(SCHEDULE_TIME, "tmd").sel(tmd=list(TMDS)).values,
-    )
+    if int(ds["locked"].values):
+        schedule = locked_schedule()
+    else:
+        schedule = make_schedule(
+            ds[SCHEDULE_TIME].values,
+            ds["stiffness"].transpose(SCHEDULE_TIME, "tmd").sel(tmd=list(TMDS)).values,
+            ds["damping"].transpose(SCHEDULE_TIME, "tmd").sel(tmd=list(TMDS)).values,
+        )
     elevation = xr.DataArray(
         ds["Wave1Elev"].values,
         coords={"time": ds["time"].values},
@@ -407,4 +464,10 @@ def resolve_engine(name, executable=None):
     return name
 
 
-__all__ += ["SCHEDULE_TIME", "case_from_dataset", "case_to_dataset", "resolve_engine"]
+__all__ += [
+    "SCHEDULE_TIME",
+    "case_from_dataset",
+    "case_to_dataset",
+    "resolve_engine",
+    "schedule_is_locked",
+]

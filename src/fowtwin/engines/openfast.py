@@ -110,6 +110,9 @@ _DECK_KEYS = (
     "stc_files",
     "deck_dir",
     "templates_dir",
+    "stroke_limit",
+    "stop_stiffness",
+    "stop_damping",
 )
 
 
@@ -129,6 +132,9 @@ _TYPES = {
     "stc_files": lambda files: tuple(str(f) for f in files),
     "deck_dir": str,
     "templates_dir": str,
+    "stroke_limit": float,
+    "stop_stiffness": float,
+    "stop_damping": float,
 }
 
 
@@ -226,8 +232,10 @@ def simulate(case, settings):
         registry's units, and the TMD forces along the TMD axes ``SStCn_Fzl``.
         ``SStCn_Fzi`` (global z) and ``SStCn_Fzl`` are OpenFAST's values in N with the TMD's
         static weight m g added back; ``SStCn_Fzl`` is then exactly the spring-damper force
-        K u + C u' (the surrogate's ``SStCn_Fzi``), while the global ``SStCn_Fzi`` also holds
-        the local x reaction m (g sin(pitch) - a_x) projected on z. Attrs ``engine``,
+        K u + C u' (the surrogate's ``SStCn_Fzi``) minus the end-stop force past the stops,
+        while the global ``SStCn_Fzi`` also holds the local x reaction m (g sin(pitch) -
+        a_x) projected on z. Locked TMDs (:func:`fowtwin.engines.locked_schedule`): zero
+        strokes and forces. Attrs ``engine``,
         ``engine_version``, ``fidelity``, ``case_id``, ``case_name``.
 
     Raises
@@ -307,9 +315,15 @@ def _run_and_harvest(case, fst, exe, settings):
         t0 = time.perf_counter()
         suffix = ".out" if settings.deck.output_format == "text" else ".outb"
         # OpenFAST's SStCn_Fzi includes the TMD weight carried by the preload (-m g); the
-        # common schema (and the surrogate) gives the spring-damper force K u + C u'
-        weight = settings.deck.tmd_mass * deck_gravity(
-            settings.deck.deck_dir, settings.deck.templates_dir, settings.cache_dir
+        # common schema (and the surrogate) gives the spring-damper force K u + C u'.
+        # Locked TMDs have no StC load (their weight is in the ballast): nothing to add.
+        weight = (
+            0.0
+            if case.locked
+            else settings.deck.tmd_mass
+            * deck_gravity(
+                settings.deck.deck_dir, settings.deck.templates_dir, settings.cache_dir
+            )
         )
         ds = harvest(
             case_dir / f"{DECK_ROOT}{suffix}",

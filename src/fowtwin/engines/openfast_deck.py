@@ -22,6 +22,15 @@ platform ballast so that, with the TMDs locked, the system is exactly the base d
 (:func:`fowtwin.model.mass.ballast_without_tmds`, the booking the surrogate's model uses too).
 The TMD weight then acts on the hull through the StC load
 (``StC_Z_PreLd = "gravity"``).
+
+Locked TMDs (a case with :func:`fowtwin.engines.locked_schedule`) are exactly that system:
+the base deck's platform (ballast not reduced) with the StCs switched off
+(``StC_DOF_MODE = 0``: no StC degree of freedom and no StC load).
+
+End stops: every StC writes its vertical stops at ±``stroke_limit`` (``StC_Z_PSP``/``NSP``)
+with the stop spring ``StC_Z_KS`` and damper ``StC_Z_CS``; OpenFAST's stop force acts past
+them (``K_S (PSP - x)``, plus ``-C_S x'`` while moving outward) and is part of the TMD force
+``SStCn_Fzl`` (so the stop force is ``K u + C u' - SStCn_Fzl``).
 """
 
 from __future__ import annotations
@@ -39,7 +48,12 @@ from pathlib import Path
 
 import yaml
 
-from fowtwin.deck import base_deck_dir, read_stc_positions, rosco_discon_library
+from fowtwin.deck import (
+    base_deck_dir,
+    read_stc_positions,
+    rosco_discon_library,
+    stc_stop_positions,
+)
 from fowtwin.engines import CHANNELS, TMDS
 from fowtwin.engines.openfast_base import load_base_deck, write_deck_files
 from fowtwin.engines.openfast_files import (
@@ -125,6 +139,12 @@ class DeckSettings:
         Base deck folder; ``None`` = rosco's IEA-15-240-RWT-UMaineSemi deck.
     templates_dir : str or None
         Folder of the YAML/StC fragments; ``None`` = :data:`TEMPLATES_DIR`.
+    stroke_limit : float or None
+        End-stop positions ±limit of the TMDs (``tmd.stroke_limit_m``); ``None`` = the
+        template's stops (:func:`fowtwin.deck.stc_stop_positions`). [m]
+    stop_stiffness, stop_damping : float
+        Stop spring ``StC_Z_KS`` [N m-1] and damper ``StC_Z_CS`` [N s m-1]
+        (``tmd.stop_stiffness``, ``tmd.stop_damping``); 0 and 0 = inactive stops.
     """
 
     tmd_mass: float
@@ -138,6 +158,9 @@ class DeckSettings:
     stc_files: tuple[str, ...] | None = None
     deck_dir: str | None = None
     templates_dir: str | None = None
+    stroke_limit: float | None = None
+    stop_stiffness: float = 1.0e7
+    stop_damping: float = 1.0e6
 
     def __post_init__(self):
         for name in ("dt_full", "dt_simplified", "tmd_mass"):
@@ -153,6 +176,23 @@ class DeckSettings:
                 f"OpenFAST setting output_format must be one of {sorted(OUTPUT_FORMATS)}, "
                 f"got {self.output_format!r}"
             )
+        if self.stroke_limit is not None and not (
+            isinstance(self.stroke_limit, (int, float))
+            and math.isfinite(self.stroke_limit)
+            and self.stroke_limit > 0
+        ):
+            raise DeckError(
+                f"OpenFAST setting stroke_limit must be a positive number [m], got "
+                f"{self.stroke_limit!r}"
+            )
+        for name in ("stop_stiffness", "stop_damping"):
+            value = getattr(self, name)
+            if not (
+                isinstance(value, (int, float)) and math.isfinite(value) and value >= 0
+            ):
+                raise DeckError(
+                    f"OpenFAST setting {name} must be a number >= 0, got {value!r}"
+                )
         if not self.wave_low_cutoff >= 0:
             raise DeckError(
                 f"OpenFAST setting wave_low_cutoff must be >= 0 [rad s-1], got "
@@ -302,13 +342,22 @@ def _set_ballast(vt, positions, tmd_mass):
     )
 
 
+def _stops(settings):
+    """(PSP, NSP) of the TMDs' end stops [m]: ±``stroke_limit`` or the template's."""
+    if settings.stroke_limit is not None:
+        return float(settings.stroke_limit), -float(settings.stroke_limit)
+    path = _templates_dir(settings.templates_dir) / "hull_tmd_StC.dat"
+    return stc_stop_positions(path)
+
+
 def _set_tmds(vt, stc_template, case, positions, settings, case_dir, dt):
     """The three hull StCs at the case's first K and C, and for a schedule ROSCO's
-    open-loop file and StC control groups."""
+    open-loop file and StC control groups; locked TMDs: StCs without a DOF."""
     sched = case.schedule
     scheduled = sched.sizes["time"] > 1
     k0 = sched["stiffness"].isel(time=0).sel(tmd=list(TMDS)).values
     c0 = sched["damping"].isel(time=0).sel(tmd=list(TMDS)).values
+    psp, nsp = _stops(settings)
     stcs, names = [], []
     for i, n in enumerate(TMDS):
         stc = copy.deepcopy(stc_template)
@@ -318,12 +367,18 @@ def _set_tmds(vt, stc_template, case, positions, settings, case_dir, dt):
             StC_P_Y=float(y),
             StC_P_Z=float(z),
             StC_Z_M=float(settings.tmd_mass),
-            StC_Z_K=float(k0[i]),
-            StC_Z_C=float(c0[i]),
+            StC_Z_PSP=psp,
+            StC_Z_NSP=nsp,
+            StC_Z_KS=float(settings.stop_stiffness),
+            StC_Z_CS=float(settings.stop_damping),
             StC_CMODE=5 if scheduled else 0,
             StC_CChan=n if scheduled else 0,
             PrescribedForcesFile='"unused"',
         )
+        if case.locked:  # no StC DOF and no StC load: the mass rides in the ballast
+            stc.update(StC_DOF_MODE=0, StC_Z_DOF=False)
+        else:
+            stc.update(StC_Z_K=float(k0[i]), StC_Z_C=float(c0[i]))
         stcs.append(stc)
         names.append(f"{DECK_ROOT}_SStC{n}.dat")
     vt["SStC"] = stcs
@@ -414,7 +469,8 @@ def write_case_deck(case, case_dir, settings, cache_dir=None):
     _link_hydro_data(vt, case_dir, settings)
 
     positions = read_stc_positions(settings.stc_files, settings.deck_dir)
-    _set_ballast(vt, positions, settings.tmd_mass)
+    if not case.locked:  # locked TMDs: the base deck's ballast carries their mass
+        _set_ballast(vt, positions, settings.tmd_mass)
     _set_tmds(vt, stc_template, case, positions, settings, case_dir, dt)
     _set_outlist(vt, output_channels(case.fidelity))
 

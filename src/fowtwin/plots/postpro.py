@@ -1,6 +1,8 @@
 """Figures of the post-processing stage: figs 14-18 of the reference study (see
-:mod:`fowtwin.plots`): a response split by sea-state block, RAOs, bin-area ratios against
-the fixed TMDs, wave steepness, FSSC against CSSC.
+:mod:`fowtwin.plots`): a response split by sea-state block, RAOs, bin-area ratios of every
+controller against the locked TMDs (the study's "fixed" case) and the passive tuning, wave
+steepness, and the ratio squares of FSSC against CSSC and of each controller against the
+baselines.
 """
 
 from __future__ import annotations
@@ -14,13 +16,15 @@ from fowtwin.postpro import split_by_block
 __all__ = [
     "fig14_split_response",
     "fig15_rao",
-    "fig16_ratio_vs_fixed",
+    "fig16_ratio_vs_baselines",
     "fig17_steepness",
-    "fig18_fssc_vs_cssc",
+    "fig18_ratio_squares",
 ]
 
 
-def fig14_split_response(run, test, *, dofs=("PtfmHeave", "PtfmPitch", "TwrBsMyt")):
+def fig14_split_response(
+    run, test, *, dofs=("PtfmHeave", "PtfmPitch", "TwrBsMyt"), controller="locked"
+):
     """Fig. 14: a response split by sea-state block (the parts add up to the whole)."""
     t = run["time"].values
     weight = test["block_weight"].interp(time=t)
@@ -37,31 +41,40 @@ def fig14_split_response(run, test, *, dofs=("PtfmHeave", "PtfmPitch", "TwrBsMyt
         ax.set_ylabel(f"{name} [{unit}]")
     axes[0, 0].legend(ncol=5, fontsize=7, loc="upper left")
     axes[-1, 0].set_xlabel("time [h]")
-    fig.suptitle(
-        f"response of the '{run.attrs.get('controller', 'fixed')}' case split by sea state"
-    )
+    fig.suptitle(f"response of the '{controller}' case split by sea state")
     fig.tight_layout()
     return fig
 
 
-def fig15_rao(resp, *, controller="fixed"):
-    """Fig. 15: RAO per block where the wave PSD exceeds the 5 % threshold, against period."""
+def fig15_rao(resp, *, controller="locked", alongside="passive"):
+    """Fig. 15: RAO per block where the wave PSD exceeds the 5 % threshold, against period;
+    ``controller`` solid, ``alongside`` (if run) dashed."""
     dofs = list(resp["dof"].values)
+    shown = [c for c in (controller, alongside) if c in resp["controller"].values]
     fig, axes = plt.subplots(1, len(dofs), figsize=(4 * len(dofs), 3.4), squeeze=False)
     with np.errstate(divide="ignore"):
         period = 1.0 / resp["frequency"].values
     for ax, dof in zip(axes[0], dofs, strict=True):
-        rao = resp[f"rao_{dof}"].sel(controller=controller)
-        for ss in resp["sea_state"].values:
-            ax.plot(period, rao.sel(sea_state=ss), label=str(ss))
+        for style, c in zip(("-", "--"), shown, strict=False):
+            rao = resp[f"rao_{dof}"].sel(controller=c)
+            for i, ss in enumerate(resp["sea_state"].values):
+                ax.plot(
+                    period,
+                    rao.sel(sea_state=ss),
+                    style,
+                    color=f"C{i}",
+                    lw=1,
+                    label=f"{ss} {c}",
+                )
         name, _ = dof_label(dof)
         ax.set_title(name)
         ax.set_xlabel("period [s]")
-        ax.set_ylabel(f"RAO [{rao.attrs['units']}]")
+        ax.set_ylabel(f"RAO [{resp[f'rao_{dof}'].attrs['units']}]")
         ax.set_xlim(2, 25)
-    axes[0, 0].legend(fontsize=7)
+    axes[0, 0].legend(fontsize=6, ncol=2)
     fig.suptitle(
-        f"RAO at or above {resp.attrs['threshold']:.0%} input threshold ({controller})"
+        f"RAO at or above {resp.attrs['threshold']:.0%} input threshold "
+        f"({' solid, '.join(shown)}{' dashed' if len(shown) > 1 else ''})"
     )
     fig.tight_layout()
     return fig
@@ -72,7 +85,7 @@ def _ratio_axes(resp, comparisons, title):
     fig, axes = plt.subplots(
         len(comparisons),
         len(dofs),
-        figsize=(4 * len(dofs), 3 * len(comparisons)),
+        figsize=(4 * len(dofs), 2.4 * len(comparisons)),
         squeeze=False,
         sharex=True,
     )
@@ -96,11 +109,18 @@ def _ratio_axes(resp, comparisons, title):
     return fig
 
 
-def fig16_ratio_vs_fixed(resp):
-    """Fig. 16: bin-area ratios of CSSC and FSSC to the fixed TMDs, per block's valid band."""
-    comps = [c for c in ("cssc/fixed", "fssc/fixed") if c in resp["comparison"].values]
+def fig16_ratio_vs_baselines(resp):
+    """Fig. 16: bin-area ratios of every controller to the locked TMDs and to the passive
+    tuning, per block's valid band."""
+    comps = [
+        str(c)
+        for c in resp["comparison"].values
+        if str(c).endswith(("/locked", "/passive"))
+    ]
     return _ratio_axes(
-        resp, comps, "response of CSSC and FSSC v. fixed (below 1: better)"
+        resp,
+        comps,
+        "response of each controller v. locked and v. passive (below 1: better)",
     )
 
 
@@ -142,27 +162,40 @@ def fig17_steepness(steep):
     return fig
 
 
-def fig18_fssc_vs_cssc(resp):
-    """Fig. 18: FSSC/CSSC bin ratios; blue favours FSSC (< 1), red favours CSSC (> 1)."""
+def fig18_ratio_squares(resp):
+    """Fig. 18: bin ratios as squares, one row of blocks per comparison (the study's
+    FSSC/CSSC first, then each controller v. locked and v. passive); blue favours the
+    numerator (< 1), red the denominator (> 1)."""
     dofs = list(resp["dof"].values)
     names = list(resp["sea_state"].values)
-    fig, axes = plt.subplots(1, len(dofs), figsize=(4 * len(dofs), 3.4), squeeze=False)
+    comps = [str(c) for c in resp["comparison"].values]
+    comps = sorted(comps, key=lambda c: c != "fssc/cssc")
+    fig, axes = plt.subplots(
+        len(comps),
+        len(dofs),
+        figsize=(4 * len(dofs), 1.6 + 0.45 * len(names) * len(comps)),
+        squeeze=False,
+        sharex=True,
+    )
     period = resp["bin_period"].values
-    for ax, dof in zip(axes[0], dofs, strict=True):
-        r = resp["bin_ratio"].sel(comparison="fssc/cssc", dof=dof).values
-        for i, _ss in enumerate(names):
-            ok = np.isfinite(r[i])
-            colours = np.where(r[i][ok] < 1, "tab:blue", "tab:red")
-            ax.scatter(
-                period[ok],
-                np.full(ok.sum(), i),
-                c=colours,
-                s=20 + 400 * np.minimum(np.abs(r[i][ok] - 1), 0.5),
-                marker="s",
-            )
-        ax.set_yticks(range(len(names)), names)
+    for row, comp in enumerate(comps):
+        for ax, dof in zip(axes[row], dofs, strict=True):
+            r = resp["bin_ratio"].sel(comparison=comp, dof=dof).values
+            for i, _ss in enumerate(names):
+                ok = np.isfinite(r[i])
+                colours = np.where(r[i][ok] < 1, "tab:blue", "tab:red")
+                ax.scatter(
+                    period[ok],
+                    np.full(ok.sum(), i),
+                    c=colours,
+                    s=10 + 200 * np.minimum(np.abs(r[i][ok] - 1), 0.5),
+                    marker="s",
+                )
+            ax.set_yticks(range(len(names)), names)
+            ax.set_title(f"{dof_label(dof)[0]}: {comp}", fontsize=8)
+            ax.set_xlim(2, 25)
+    for ax in axes[-1]:
         ax.set_xlabel("period [s]")
-        ax.set_title(f"{dof_label(dof)[0]}: FSSC/CSSC (blue < 1 < red)")
-        ax.set_xlim(2, 25)
+    fig.suptitle("bin ratios dA1/dA2 (blue < 1 < red)")
     fig.tight_layout()
     return fig

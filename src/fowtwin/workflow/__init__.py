@@ -41,6 +41,7 @@ _LAZY = {
     "engine_settings": "fowtwin.workflow.engines",
     "resolved_engine": "fowtwin.workflow.engines",
     "run_retries": "fowtwin.workflow.engines",
+    "stroke_limit": "fowtwin.workflow.engines",
     "surrogate_engine_attrs": "fowtwin.workflow.engines",
     "GA_MODES": "fowtwin.workflow.ga",
     "GAProblemSpec": "fowtwin.workflow.ga",
@@ -58,6 +59,9 @@ _LAZY = {
     "ga_problems": "fowtwin.workflow.problems",
     "lookup_problem": "fowtwin.workflow.problems",
     "lookup_train": "fowtwin.workflow.problems",
+    "calibration_inputs": "fowtwin.workflow.problems",
+    "is_detector": "fowtwin.schedule",
+    "lookup_checkpoints": "fowtwin.workflow.problems",
 }
 
 
@@ -107,6 +111,8 @@ __all__ = [
     "individual_inputs",
     "individual_path",
     "inherit_engine",
+    "calibration_inputs",
+    "lookup_checkpoints",
     "lookup_problem",
     "lookup_train",
     "previous_generation",
@@ -116,6 +122,7 @@ __all__ = [
     "resolved_engine",
     "run_retries",
     "step_inputs",
+    "stroke_limit",
     "surrogate_engine_attrs",
     "synthesis",
     "tests",

@@ -18,6 +18,7 @@ __all__ = [
     "engine_settings",
     "resolved_engine",
     "run_retries",
+    "stroke_limit",
     "surrogate_engine_attrs",
 ]
 
@@ -79,6 +80,18 @@ def engine_inputs(engine):
         ) from None
 
 
+def stroke_limit(config):
+    """The TMD stroke limit L [m]: ``tmd.stroke_limit_m``, or (null) the smaller stop
+    distance of fowtwin's StC template (:func:`fowtwin.deck.stc_stop_positions`). (float)"""
+    value = config["tmd"].get("stroke_limit_m")
+    if value is not None:
+        return float(value)
+    from fowtwin.deck import stc_stop_positions
+
+    psp, nsp = stc_stop_positions()
+    return float(min(psp, -nsp))
+
+
 def _openfast_settings(config):
     return {
         **{k: v for k, v in config["engine"]["openfast"].items() if k != "retries"},
@@ -86,11 +99,14 @@ def _openfast_settings(config):
         "deck_dir": config["engine"]["deck_dir"],
         "tmd_mass": config["tmd"]["mass"],
         "stc_files": config["tmd"].get("stc_files"),
+        "stroke_limit": stroke_limit(config),
+        "stop_stiffness": float(config["tmd"]["stop_stiffness"]),
+        "stop_damping": float(config["tmd"]["stop_damping"]),
     }
 
 
 def _surrogate_settings(config):
-    return {"tmd_mass": config["tmd"]["mass"]}
+    return {"tmd_mass": config["tmd"]["mass"], "stroke_limit": stroke_limit(config)}
 
 
 #: Engine name -> its settings from the config (see :func:`engine_settings`).
@@ -112,8 +128,9 @@ def run_retries(config: Mapping, engine: str):
 def engine_settings(config: Mapping, engine: str):
     """Settings of ``get_engine(engine, **settings)``, without the file inputs. (dict)
 
-    surrogate: ``tmd_mass`` (checked against the model file); openfast: the
-    ``engine.openfast`` keys except ``retries``, plus ``work_dir``, ``deck_dir``,
-    ``tmd_mass`` and ``stc_files``.
+    surrogate: ``tmd_mass`` (checked against the model file) and ``stroke_limit`` (its
+    excursions are flagged); openfast: the ``engine.openfast`` keys except ``retries``, plus
+    ``work_dir``, ``deck_dir``, ``tmd_mass``, ``stc_files``, ``stroke_limit``,
+    ``stop_stiffness`` and ``stop_damping``.
     """
     return _SETTINGS[engine](config)

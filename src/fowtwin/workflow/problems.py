@@ -14,16 +14,36 @@ from fowtwin.detection import PARAMETER_UNITS
 from fowtwin.errors import ConfigError
 from fowtwin.ga.problem import failure_policy, problem_settings
 from fowtwin.workflow.config_values import provenance, tests
-from fowtwin.workflow.engines import engine_inputs, engine_settings, resolved_engine
-from fowtwin.workflow.ga import GAProblemSpec
+from fowtwin.workflow.engines import (
+    engine_inputs,
+    engine_settings,
+    resolved_engine,
+    stroke_limit,
+)
+from fowtwin.workflow.ga import GAProblemSpec, chain_generations, checkpoint_path
 
 __all__ = [
     "BATCH_ENGINES",
     "detection_problem",
     "ga_problems",
+    "calibration_inputs",
+    "lookup_checkpoints",
     "lookup_problem",
     "lookup_train",
 ]
+
+#: The characterization's TMD calibration (eq. 10, Table 5) that
+#: ``schedule.calibration: characterization`` commands through.
+CALIBRATION_FILE = "results/characterization/tmd_sid.nc"
+
+
+def calibration_inputs(config):
+    """``{"calibration": path}`` for ``schedule.calibration: characterization``, else empty
+    (the ideal calibration, eq. 8, needs no file). (dict)"""
+    if config["schedule"]["calibration"] == "characterization":
+        return {"calibration": CALIBRATION_FILE}
+    return {}
+
 
 #: Engines that evaluate a whole GA population in one call (``mode: batch``); any other
 #: engine needs ``mode: scatter`` (one job per individual).
@@ -40,13 +60,29 @@ _LOOKUP_KEYS = (
     "lookup.fidelity",
     "lookup.weights",
     "lookup.zeta_bounds",
+    "lookup.stroke_exceedance",
     "tmd.mass",
+    "tmd.stroke_limit_m",
+    "schedule.calibration",
 )
 
 
 def lookup_train(config, sea_state):
     """The 1 h block train the lookup GA of ``sea_state`` runs on (seed ``lookup.seed``). (str)"""
     return f"results/waves/trains/{sea_state}_seed{config['lookup']['seed']}_1h.nc"
+
+
+def lookup_checkpoints(problems, sea_state):
+    """Every checkpoint of the lookup GA of ``sea_state`` (each generation in scatter mode,
+    each step's in batch mode): the populations of :func:`fowtwin.lookup.landscape`.
+    (list of str)"""
+    spec = problems[f"lookup_{sea_state}"]
+    gens = (
+        range(spec.generations + 1)
+        if spec.mode == "scatter"
+        else chain_generations(spec.generations, spec.gens_per_step)
+    )
+    return [checkpoint_path(spec.name, g) for g in gens]
 
 
 def detection_problem(config: Mapping, scheme: str, test: str):
@@ -122,7 +158,11 @@ def lookup_problem(config: Mapping, sea_state: str, *, engine: str):
         settings=problem_settings(genes, lk["ga"], generations=lk["generations"]),
         mode=mode,
         evaluator="fowtwin.lookup:ga_evaluator",
-        inputs={"train": lookup_train(config, sea_state), **engine_inputs(engine)},
+        inputs={
+            "train": lookup_train(config, sea_state),
+            **calibration_inputs(config),
+            **engine_inputs(engine),
+        },
         options={
             "sea_state": sea_state,
             "n_waves": int(lk["n_waves"]),
@@ -131,6 +171,8 @@ def lookup_problem(config: Mapping, sea_state: str, *, engine: str):
             "dt": float(lk["dt"]),
             "fidelity": lk["fidelity"],
             "weights": dict(lk["weights"]) if lk["weights"] else None,
+            "stroke_limit": stroke_limit(config),
+            "stroke_exceedance": float(lk["stroke_exceedance"]),
             "engine": engine,
             "engine_settings": settings,
         },

@@ -105,6 +105,7 @@ def simulate(
     initial_state="rest",
     channels=None,
     drag_window=600.0,
+    stroke_limit=None,
 ):
     """Simulate one case with the surrogate (DESIGN §3).
 
@@ -129,20 +130,28 @@ def simulate(
         velocity std in each window), so a record whose sea state changes (the study's
         tests) gets the damping of each block; only from rest and for records longer than
         1.5 windows. None: one linearisation for the whole record.
+    stroke_limit : float, optional
+        Stroke limit [m] (``tmd.stroke_limit_m``): the surrogate has no end stops, so every
+        excursion of a stroke past it is counted and warned about
+        (:func:`~fowtwin.engines.surrogate.cases.flag_strokes`); None = not checked.
 
     Returns
     -------
     xarray.Dataset
         Channels on ``time`` [s]; attrs ``engine``, ``engine_version`` (fowtwin version +
         model hash), ``fidelity``, ``fidelity_note``, ``case_id``, ``wave_forces``,
-        ``drag_linearisation``, ``drag_damping_diagonal``, ``initial_state``.
+        ``drag_linearisation``, ``drag_damping_diagonal``, ``initial_state``,
+        ``tmd_locked`` and, with a stroke limit, ``stroke_limit_m``,
+        ``stroke_excursions`` and ``stroke_max_m`` (per TMD). A locked schedule
+        (:func:`fowtwin.engines.locked_schedule`) gives zero strokes and TMD forces.
 
     Raises
     ------
     ValueError
-        If the schedule breaks the shared K/C of TMDs 2 and 3, has K <= 0 or C < 0 or a
-        damping ratio above 1 (eq. 9), the dt aliases the fastest mode, or
-        ``initial_state`` or the fidelity is invalid.
+        If the schedule breaks the shared K/C of TMDs 2 and 3, has K <= 0 or C < 0, the dt
+        aliases the fastest mode, or ``initial_state`` or the fidelity is invalid. Any
+        damping ratio ζ = C/(2√(K m)) >= 0 is accepted (over-damped TMDs are well posed;
+        the study's ζ <= 1 is the lookup GA's bound, ``lookup.zeta_bounds``).
     """
     return simulate_batch(
         [case],
@@ -151,6 +160,7 @@ def simulate(
         initial_state=initial_state,
         channels=channels,
         drag_window=drag_window,
+        stroke_limit=stroke_limit,
     )[0]
 
 
@@ -162,6 +172,7 @@ def simulate_batch(
     initial_state="rest",
     channels=None,
     drag_window=600.0,
+    stroke_limit=None,
 ):
     """Simulate many cases (options as :func:`simulate`); one Dataset per case.
 
@@ -180,7 +191,9 @@ def simulate_batch(
                 f"expected a fowtwin.engines.Case, got {type(case).__name__}"
             )
         out.append(
-            _simulate_one(m, case, names, (so, initial_state, drag_window), cache)
+            _simulate_one(
+                m, case, names, (so, initial_state, drag_window, stroke_limit), cache
+            )
         )
     return out
 
@@ -284,7 +297,7 @@ def simulate_constant(
         raise ValueError(
             f"stiffness and damping must both be (P, 3), got {k.shape}, {c.shape}"
         )
-    _check_gain_sets(k, c, "batch", None if locked else m.m_tmd)
+    _check_gain_sets(k, c, "batch")
     rec = Record.of(elevation, float(dt), duration)
     _ = rec.n_f  # raises unless dt divides the record into whole steps
     if not locked:
@@ -338,7 +351,7 @@ class SurrogateEngine:
     tmd_mass : float
         Mass of each hull TMD (``tmd.mass``) [kg]; must equal the mass the model was built
         with.
-    second_order, initial_state, drag_window : optional
+    second_order, initial_state, drag_window, stroke_limit : optional
         As :func:`simulate`.
 
     Raises
@@ -350,7 +363,14 @@ class SurrogateEngine:
     """
 
     name = ENGINE
-    SETTINGS = ("model", "tmd_mass", "second_order", "initial_state", "drag_window")
+    SETTINGS = (
+        "model",
+        "tmd_mass",
+        "second_order",
+        "initial_state",
+        "drag_window",
+        "stroke_limit",
+    )
 
     def __init__(self, **settings):
         check_settings(self.name, settings, self.SETTINGS, ("model", "tmd_mass"))
@@ -366,6 +386,7 @@ class SurrogateEngine:
             "second_order": settings.get("second_order"),
             "initial_state": settings.get("initial_state", "rest"),
             "drag_window": settings.get("drag_window", 600.0),
+            "stroke_limit": settings.get("stroke_limit"),
         }
         _check_initial(self.options["initial_state"])
 
@@ -398,3 +419,8 @@ class SurrogateEngine:
             channels=channels,
             initial_state=self.options["initial_state"],
         )
+
+    @property
+    def stroke_limit(self):
+        """The stroke limit whose excursions :meth:`simulate` flags [m] (None: unchecked)."""
+        return self.options["stroke_limit"]

@@ -4,17 +4,27 @@
 :class:`~fowtwin.engines.Case`: wave forces, the stochastic drag linearisation at the mean
 TMD setting (per window for records whose sea changes), and the exact modal stepping of
 each interval of constant K and C (:mod:`.modal`).
+
+Locked TMDs (:func:`fowtwin.engines.locked_schedule`) are simulated exactly: the hull rows
+carry the TMD masses (:attr:`SurrogateModel.mass_hull`, the base deck) and the TMD rows are
+decoupled from the hull (:class:`_LockedModel`), so no hull force reaches them and their
+strokes stay 0; no spring stands in for the lock.
+
+The surrogate has no end stops (a stop is nonlinear): with a ``stroke_limit`` every
+excursion of a stroke past ±limit is counted, stored in the attrs (``stroke_excursions``,
+``stroke_max_m``) and logged as a warning (:func:`flag_strokes`).
 """
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 import xarray as xr
 
-from fowtwin.engines import FIDELITIES, check_gains
+from fowtwin.engines import FIDELITIES, TMDS, check_gains
 from fowtwin.engines.surrogate.channels import assemble, row_plan
 from fowtwin.engines.surrogate.forces import _fine_n, _forces_on_grid
 from fowtwin.engines.surrogate.frequency import (
@@ -24,8 +34,9 @@ from fowtwin.engines.surrogate.frequency import (
     record_band,
 )
 from fowtwin.engines.surrogate.modal import Intervals, Systems, run_intervals
-from fowtwin.engines.surrogate.model import N_TMD
-from fowtwin.tmd import damping_ratio
+from fowtwin.engines.surrogate.model import N_Q, N_TMD, SurrogateModel
+
+logger = logging.getLogger(__name__)
 
 ENGINE = "surrogate"
 
@@ -100,24 +111,14 @@ def _check_initial(initial_state):
         )
 
 
-def _check_gain_sets(k, c, case_id="?", m_tmd=None, times=None):
-    """K, C (n, 3) of a schedule or batch: shape, signs (:func:`check_gains`), zeta <= 1
-    (eq. 9) and the shared setting of TMDs 2 and 3."""
+def _check_gain_sets(k, c, case_id="?", times=None):
+    """K, C (n, 3) of a schedule or batch: shape, signs (:func:`check_gains`: K > 0, C >= 0,
+    any damping ratio) and the shared setting of TMDs 2 and 3."""
     if k.ndim != 2 or k.shape[1] != N_TMD:
         raise ValueError(
             f"case {case_id}: schedule stiffness must have shape (n, 3), got {k.shape}"
         )
     check_gains(k, c, f"case {case_id}: ")
-    if m_tmd is not None:
-        zeta = damping_ratio(c, k, np.broadcast_to(np.asarray(m_tmd, float), k.shape))
-        if np.any(zeta > 1.0 + 1e-9):
-            i, j = np.unravel_index(int(np.argmax(zeta)), zeta.shape)
-            raise ValueError(
-                f"case {case_id}: TMD {j + 1} damping ratio zeta = C/(2 sqrt(K m)) = "
-                f"{zeta[i, j]:.6g} (K = {k[i, j]:.6g} N m-1, C = {c[i, j]:.6g} N s m-1, "
-                f"m = {np.asarray(m_tmd, float)[j]:.6g} kg) is outside [0, 1]; allowed: "
-                "underdamped TMDs, C <= 2 sqrt(K m) (eq. 9)"
-            )
     bad = ~(
         np.isclose(k[:, 1], k[:, 2], rtol=1e-9)
         & np.isclose(c[:, 1], c[:, 2], rtol=1e-9)
@@ -134,14 +135,74 @@ def _check_gain_sets(k, c, case_id="?", m_tmd=None, times=None):
     return k, c
 
 
-def _check_schedule(schedule, case_id, m_tmd):
+def _check_schedule(schedule, case_id):
     return _check_gain_sets(
         np.asarray(schedule["stiffness"].values, float),
         np.asarray(schedule["damping"].values, float),
         case_id,
-        m_tmd,
         schedule["time"].values,
     )
+
+
+class _LockedModel(SurrogateModel):
+    """The model with its TMDs locked to the hull: the hull rows hold the hull mass with the
+    TMD masses riding along (the base deck), the TMD rows are decoupled from it (no mass
+    coupling, no hull force reaches them), so from rest their strokes stay exactly 0."""
+
+    @cached_property
+    def mass(self):
+        m = np.zeros((N_Q, N_Q))
+        m[:3, :3] = self.mass_hull
+        m[3:, 3:] = np.diag(self.m_tmd)
+        return m
+
+
+#: Period [s] and damping ratio [-] of the decoupled, unforced TMD rows of a locked model
+#: (any stable, non-aliasing values: those states stay 0).
+_LOCKED_ROW_PERIOD, _LOCKED_ROW_ZETA = 30.0, 0.5
+
+
+def _locked_model(m):
+    """The :class:`_LockedModel` of ``m`` (cached on ``m``) and the K, C (1, 3) of its
+    decoupled TMD rows."""
+    view = m.lru("locked", m.hash, lambda: _LockedModel(m.ds), size=1)
+    w = 2 * np.pi / _LOCKED_ROW_PERIOD
+    k = (m.m_tmd * w**2)[None, :]
+    c = (2 * _LOCKED_ROW_ZETA * m.m_tmd * w)[None, :]
+    return view, k, c
+
+
+def flag_strokes(ds, limit, case_id):
+    """Count the strokes' excursions past ±``limit`` [m], record them in ``ds.attrs``
+    (``stroke_limit_m``, ``stroke_excursions`` per TMD, ``stroke_max_m``) and warn if any.
+
+    The surrogate has no end stops: beyond the limit its linear strokes are not physical.
+    """
+    from fowtwin.control_cost import stroke_excursions
+
+    names = [f"SStC{n}_ZQ" for n in TMDS]
+    if limit is None or not all(n in ds for n in names):
+        return ds
+    x = np.stack([ds[n].values for n in names])
+    count = stroke_excursions(x, float(limit))
+    peak = np.abs(x).max(axis=-1)
+    ds.attrs.update(
+        stroke_limit_m=float(limit),
+        stroke_excursions=[int(v) for v in count],
+        stroke_max_m=[float(v) for v in peak],
+    )
+    if count.sum():
+        logger.warning(
+            "case %s: TMD strokes pass the stroke limit +-%g m %d time(s) (per TMD %s, "
+            "max |stroke| %.3g m); the surrogate has no end stops, so its response beyond "
+            "the limit is not physical",
+            case_id,
+            limit,
+            int(count.sum()),
+            count.tolist(),
+            float(peak.max()),
+        )
+    return ds
 
 
 # --------------------------------------------------------------------------------------
@@ -155,7 +216,7 @@ def _mean_setting(iv):
     return k_mean, c_mean
 
 
-def _windowed_drag(m, rec, band, iv, window):
+def _windowed_drag(m, rec, band, iv, window, locked=False):
     """The intervals split at drag windows, each piece with its window's B_eq.
 
     sigma_v per window is the standard deviation, within the window, of the hull velocity
@@ -163,7 +224,7 @@ def _windowed_drag(m, rec, band, iv, window):
     for records whose sea state changes); ``iv.drag`` is that record-wide B_eq (3, 3).
     """
     k_mean, c_mean = _mean_setting(iv)
-    q, _u = _solve_fd(m, band.w, band.spec, k_mean, c_mean, iv.drag[None])
+    q, _u = _solve_fd(m, band.w, band.spec, k_mean, c_mean, iv.drag[None], locked)
     full = np.zeros((3, rec.n_f // 2 + 1), complex)
     full[:, band.index] = 1j * band.w[None, :] * q[0].T
     vel = np.fft.irfft(full, n=rec.n_f, axis=1)[:, : rec.n_steps] * (rec.n_f / rec.n)
@@ -201,11 +262,16 @@ def _attrs(m, fidelity, case_id, second_order, initial):
 
 
 def _simulate_one(m, case, names, options, cache):
-    """One case; ``options`` = (second_order, initial_state, drag_window), ``cache`` the
-    propagators shared by the cases of a batch."""
-    so, initial_state, drag_window = options
+    """One case; ``options`` = (second_order, initial_state, drag_window, stroke_limit),
+    ``cache`` the propagators shared by the cases of a batch."""
+    so, initial_state, drag_window, stroke_limit = options
     cid = case.case_id
-    k_s, c_s = _check_schedule(case.schedule, cid, m.m_tmd)
+    locked = case.locked
+    if locked:
+        m_run, k_s, c_s = _locked_model(m)
+    else:
+        m_run = m
+        k_s, c_s = _check_schedule(case.schedule, cid)
     rec = Record.of(case.elevation, float(case.dt), case.tmax)
     f = _forces_on_grid(m, rec.eta, rec.dt_e, rec.dt, so)
     st = case.schedule["time"].values
@@ -219,24 +285,29 @@ def _simulate_one(m, case, names, options, cache):
     iv = Intervals(starts, lengths, k_s, c_s, None)
     # drag linearisation at the time-weighted mean setting, from the record's forces
     band = record_band(m, rec, so)
-    b_eq = band_drag(m, rec, band, *_mean_setting(iv))[0]
+    b_eq = band_drag(m, rec, band, *_mean_setting(iv), locked)[0]
     iv = Intervals(starts, lengths, k_s, c_s, b_eq)
     note = "stochastic, per case, at the time-weighted mean TMD setting"
     windowed = drag_window is not None and initial_state == "rest"
     if windowed and rec.n_steps * rec.dt > 1.5 * drag_window:
-        iv = _windowed_drag(m, rec, band, iv, drag_window)
+        iv = _windowed_drag(m, rec, band, iv, drag_window, locked)
         note = (
             f"stochastic, per {drag_window:g} s window (sigma_v of the response at the "
             "mean TMD setting in each window; one correction pass)"
         )
-    sy = Systems(row_plan(m, names), rec.dt, cid, cache)
-    y = run_intervals(m, f, iv, sy, initial_state)
+    sy = Systems(row_plan(m, names), rec.dt, cid, {} if locked else cache)
+    y = run_intervals(m_run, f, iv, sy, initial_state)
     k_t = np.repeat(iv.stiffness, iv.lengths, axis=0)
     c_t = np.repeat(iv.damping, iv.lengths, axis=0)
     eta_t = np.interp(rec.time, rec.t_e, rec.eta) if "Wave1Elev" in names else None
     data = assemble(m, sy.rows, y, names, k_t, c_t, eta_t)
+    if locked:  # strokes and spring-damper forces of locked TMDs are exactly 0
+        for n in names:
+            if n.startswith("SStC"):
+                data[n] = np.zeros(rec.n_steps)
     ds = xr.Dataset({n: ("time", data[n]) for n in names}, coords={"time": rec.time})
     ds.attrs.update(_attrs(m, case.fidelity, cid, so, initial_state))
     ds.attrs["drag_linearisation"] = note
     ds.attrs["drag_damping_diagonal"] = np.diagonal(b_eq).tolist()
-    return ds
+    ds.attrs["tmd_locked"] = int(locked)
+    return flag_strokes(ds, stroke_limit, cid)
