@@ -335,6 +335,7 @@ def bad_schedule(k, c):
         {
             "stiffness": (("time", "tmd"), np.atleast_2d(k)),
             "damping": (("time", "tmd"), np.atleast_2d(c)),
+            "locked": ((), np.int8(0)),
         },
         coords={"time": [0.0], "tmd": [1, 2, 3]},
     )
