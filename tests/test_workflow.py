@@ -22,12 +22,27 @@ def test_ga_problems_build_detection_and_lookup_specs(config):
     assert all(isinstance(s, fw.GAProblemSpec) for s in specs.values())
     lk = specs["lookup_SS1"]
     assert lk.mode == "batch" and lk.evaluator == "fowtwin.lookup:ga_evaluator"
+    # schedule.calibration: characterization -> the lookup evaluates at the commanded K
     assert lk.inputs == {
         "train": "results/waves/trains/SS1_seed1_1h.nc",
+        "calibration": "results/characterization/tmd_sid.nc",
         "model": "results/model/surrogate.nc",
     }
     assert lk.options["engine"] == "surrogate"
-    assert lk.options["engine_settings"] == {"tmd_mass": config["tmd"]["mass"]}
+    # tmd.stroke_limit_m: null = the StC template's stops
+    from fowtwin.deck import stc_stop_positions
+
+    limit = stc_stop_positions()[0]
+    assert lk.options["engine_settings"] == {
+        "tmd_mass": config["tmd"]["mass"],
+        "stroke_limit": limit,
+    }
+    assert lk.options["stroke_limit"] == limit
+    ideal = fw.ga_problems(
+        {**config, "schedule": {**config["schedule"], "calibration": "ideal"}},
+        engine="surrogate",
+    )["lookup_SS1"]
+    assert "calibration" not in ideal.inputs
     det = specs["detection_fssc_gradual"]
     assert det.inputs == {"train": "results/waves/test_gradual.nc"}
     assert (
@@ -47,8 +62,10 @@ def dataclasses_frozen_error():
 def test_lookup_on_openfast_takes_the_configured_mode_and_no_model(config):
     config["lookup"]["ga"]["mode"] = "scatter"
     spec = fw.lookup_problem(config, "SS2", engine="openfast")
-    assert spec.mode == "scatter" and set(spec.inputs) == {"train"}
+    assert spec.mode == "scatter" and set(spec.inputs) == {"train", "calibration"}
     assert spec.options["engine_settings"]["work_dir"] == fw.OPENFAST_WORK_DIR
+    for key in ("stroke_limit", "stop_stiffness", "stop_damping"):  # real end stops
+        assert spec.options["engine_settings"][key] > 0
     assert "retries" not in spec.options["engine_settings"]
 
 

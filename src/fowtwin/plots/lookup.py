@@ -35,7 +35,9 @@ def lookup_landscape(table):
         rel = 100.0 * (f[ok] / best - 1.0)
         ax.plot(z[ok], rel, "o-", ms=3, lw=0.8, color=f"C{i}", label=str(ss))
         ax.plot(float(row["zeta"]), 0.0, "*", ms=10, color=f"C{i}")
-    ax.set_yscale("symlog", linthresh=1.0)  # flat optima and stroke penalties in one view
+    ax.set_yscale(
+        "symlog", linthresh=1.0
+    )  # flat optima and stroke penalties in one view
     ax.set_xlabel("TMD damping ratio zeta [-]")
     ax.set_ylabel("fitness above the block's best [%] (log above 1 %)")
     ax.set_title("lookup GA: evaluated zeta (star: Table 4's optimum)")
