@@ -30,10 +30,20 @@ def validation_case_names(config: Mapping):
 
 
 def validation_openfast_settings(config: Mapping):
-    """``get_engine("openfast", **settings)`` of the validation's reference runs. (dict)"""
+    """``get_engine("openfast", **settings)`` of the validation's reference runs. (dict)
+
+    The TMD end stops are inactive (stop spring and damper 0): the validation compares the
+    linear dynamics the surrogate models (it has no stops), and the committed references
+    were made so.
+    """
     from fowtwin.workflow.engines import engine_settings
 
-    return {**engine_settings(config, "openfast"), "work_dir": VALIDATION_WORK_DIR}
+    return {
+        **engine_settings(config, "openfast"),
+        "work_dir": VALIDATION_WORK_DIR,
+        "stop_stiffness": 0.0,
+        "stop_damping": 0.0,
+    }
 
 
 def committed_reference(basedir, vcase):
