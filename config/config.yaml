@@ -169,6 +169,7 @@ validation:
     periods_s: [10.0, 12.8, 16.0, 28.0]
     zeta: [0.1, 0.8, 0.3, 0.1]
     window_s: 550
+  decay: {duration_s: 800}   # locked free decay in still water from the deck's initial pose
   simplified: SS2            # fig 7: simplified vs full OpenFAST in this sea (light damping)
   lf_cutoff_hz: 0.05         # low-frequency band: below this [Hz]
   wave_band_hz: [0.05, 0.25] # wave band [Hz]

@@ -835,6 +835,15 @@ properties:
             default: [0.1, 0.8, 0.3, 0.1]
             description: TMD damping ratio of each window (eq. 9) [-]
           window_s: {type: number, exclusiveMinimum: 0, default: 550, description: 'window length [s]'}
+      decay:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the locked free decay: TMDs locked, still water; the hull starts at the deck's
+          initial pose and decays to the static equilibrium
+        properties:
+          duration_s: {type: number, minimum: 200, default: 800, description: 'length of the decay [s]'}
       simplified:
         type: string
         default: SS2

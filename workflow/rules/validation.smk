@@ -82,6 +82,7 @@ rule validation_compare:
         md="results/tables/validation_surrogate_openfast.md",
         sensitivity="results/tables/validation_damping_sensitivity.csv",
         gains="results/tables/validation_scheduled_gains.csv",
+        decay="results/tables/validation_decay_periods.csv",
         psd=report(
             "results/figures/validation_psd.png",
             caption="../report/validation_psd.rst",

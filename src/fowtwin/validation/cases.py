@@ -8,7 +8,11 @@ Case names (the ``{vcase}`` of ``results/validation/{engine}/{vcase}.nc``):
 - ``scheduled``: the sea ``scheduled.sea_state`` with a K/C schedule that steps through
   ``scheduled.periods_s`` and ``scheduled.zeta`` every ``scheduled.window_s``;
 - ``simplified``: the ``{simplified}_light`` case at the simplified fidelity (the study's
-  fig 7: simplified against full OpenFAST, with the CPU-time ratio).
+  fig 7: simplified against full OpenFAST, with the CPU-time ratio);
+- ``decay``: TMDs locked, still water for ``decay.duration_s``: the hull starts at the
+  deck's initial pose (OpenFAST's start, the surrogate's ``initial_state="deck"``) and
+  decays to the static equilibrium in heave, pitch and surge (the locked free-decay
+  periods of both engines).
 
 The wave trains come from the study's own synthesis (eq. 1) with ``validation.seed``, so a
 case is fully determined by the config; its :attr:`fowtwin.engines.Case.case_id` is recorded
@@ -20,8 +24,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
+import xarray as xr
 
-from fowtwin.engines import Case, constant_schedule, make_schedule
+from fowtwin.engines import Case, constant_schedule, locked_schedule, make_schedule
 from fowtwin.tmd import damping_from_ratio, stiffness_from_period
 from fowtwin.waves import sea_state_train
 
@@ -37,7 +42,7 @@ __all__ = [
 LEVELS = ("light", "heavy")
 
 #: Kinds of validation case besides the sea-state ones.
-CASE_KINDS = ("sea_state", "scheduled", "simplified")
+CASE_KINDS = ("sea_state", "scheduled", "simplified", "decay")
 
 #: Channels kept in a compact reference copy (besides the elevation and the schedule).
 COMPACT_CHANNELS = (
@@ -52,7 +57,7 @@ COMPACT_CHANNELS = (
 def case_names(validation: Mapping):
     """Names of the validation cases of a ``validation`` config section, in order. (list)"""
     names = [f"{ss}_{lv}" for ss in validation["sea_states"] for lv in LEVELS]
-    return [*names, "scheduled", "simplified"]
+    return [*names, "scheduled", "simplified", "decay"]
 
 
 def _train(sea_state, spec, validation, synthesis):
@@ -113,6 +118,12 @@ def validation_case(name, validation, sea_states, synthesis, *, tmd_mass):
             f"unknown validation case {name!r}; known: {case_names(validation)}"
         )
     dt = float(validation["dt"])
+    if name == "decay":
+        step = float(synthesis["dt"])
+        n = int(round(float(validation["decay"]["duration_s"]) / step))
+        t = np.arange(n + 1) * step
+        calm = xr.DataArray(np.zeros(t.size), coords={"time": t}, dims="time")
+        return Case(calm, locked_schedule(), "full", dt, name=name)
     if name == "scheduled":
         ss = validation["scheduled"]["sea_state"]
         eta = _train(ss, sea_states[ss], validation, synthesis)
@@ -152,6 +163,7 @@ def compact_reference(run, case, *, step=2):
     out["Wave1Elev_input"] = eta
     out["stiffness"] = case.schedule["stiffness"].rename({"time": "schedule_time"})
     out["damping"] = case.schedule["damping"].rename({"time": "schedule_time"})
+    out["locked"] = case.schedule["locked"]
     keep_attrs = (
         "engine",
         "engine_version",

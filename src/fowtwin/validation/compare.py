@@ -26,7 +26,7 @@ import pandas as pd
 import xarray as xr
 from scipy import signal
 
-from fowtwin.engines import Case, make_schedule
+from fowtwin.engines import Case, locked_schedule, make_schedule
 
 __all__ = [
     "COMPARED",
@@ -34,6 +34,7 @@ __all__ = [
     "band_std",
     "compare_case",
     "damping_sensitivity",
+    "decay_periods",
     "psd",
     "recovered_gains",
     "reference_case",
@@ -114,9 +115,12 @@ def reference_case(ref):
     schedule, full rate)."""
     eta = ref["Wave1Elev_input"].rename({"input_time": "time"}).astype(float)
     eta = xr.DataArray(eta.values, coords={"time": eta["time"].values}, dims="time")
-    schedule = make_schedule(
-        ref["schedule_time"].values, ref["stiffness"].values, ref["damping"].values
-    )
+    if "locked" in ref and int(ref["locked"]):
+        schedule = locked_schedule()
+    else:
+        schedule = make_schedule(
+            ref["schedule_time"].values, ref["stiffness"].values, ref["damping"].values
+        )
     dt = float(eta["time"][1] - eta["time"][0])
     return Case(
         eta,
@@ -240,6 +244,49 @@ def recovered_gains(ref, *, settle_s=20.0):
     return pd.DataFrame(rows)
 
 
+def decay_periods(ref, sur, *, band_hz=(0.02, 0.1), start_s=0.0):
+    """Free-decay periods of heave and pitch in both engines (the ``decay`` case).
+
+    Each record, after ``start_s``, is band-passed to ``band_hz`` (which keeps the 20 s
+    heave and the 28-29 s pitch modes and drops the 135 s surge mode coupled into pitch) and
+    its mean zero up-crossing period taken
+    (:func:`fowtwin.characterization.decay.zero_upcrossing_period`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``quantity`` (``heave_period``, ``pitch_period``), ``openfast``, ``surrogate`` [s],
+        ``ratio``, ``tolerance`` and ``within``.
+    """
+    from fowtwin.characterization.decay import zero_upcrossing_period
+
+    t = ref["time"].values
+    dt = float(t[1] - t[0])
+    sel = t >= start_s
+
+    def period(x):
+        x = np.asarray(x, float)[sel]
+        spec = np.fft.rfft(x - x.mean())
+        f = np.fft.rfftfreq(x.size, dt)
+        spec[(f < band_hz[0]) | (f > band_hz[1])] = 0.0
+        return zero_upcrossing_period(np.fft.irfft(spec, n=x.size), dt)
+
+    rows = []
+    for dof, ch in (("heave", "PtfmHeave"), ("pitch", "PtfmPitch")):
+        p_of, p_su = period(ref[ch].values), period(sur[ch].values)
+        rows.append(
+            {
+                "quantity": f"{dof}_period",
+                "openfast": p_of,
+                "surrogate": p_su,
+                "ratio": p_su / p_of,
+                "tolerance": TOLERANCES["decay_period"],
+                "within": abs(p_su / p_of - 1) <= TOLERANCES["decay_period"],
+            }
+        )
+    return pd.DataFrame(rows)
+
+
 def validation_table(pairs, *, lead_in_s, lf_cutoff_hz, wave_band_hz):
     """All cases' comparison rows.
 
@@ -258,6 +305,8 @@ def validation_table(pairs, *, lead_in_s, lf_cutoff_hz, wave_band_hz):
     """
     frames = []
     for name, (ref, sur) in pairs.items():
+        if name == "decay":  # still water: see decay_periods
+            continue
         df = compare_case(
             ref,
             sur,

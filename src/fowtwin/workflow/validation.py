@@ -71,7 +71,7 @@ def run_validation_compare(references, model, output, *, config, provenance):
         ``results/model/surrogate.nc``.
     output : snakemake output
         ``runs`` (one surrogate run per case, in order), ``table``, ``md``,
-        ``sensitivity``, ``gains`` (CSV; .md next to each), ``psd``, ``fig07``.
+        ``sensitivity``, ``gains``, ``decay`` (CSV; .md next to each), ``psd``, ``fig07``.
     config : Mapping
         ``validation``, ``sea_states``, ``synthesis`` (wave-synthesis settings) and
         ``tmd_mass`` [kg].
@@ -90,6 +90,7 @@ def run_validation_compare(references, model, output, *, config, provenance):
     from fowtwin.validation import reference_for_case, validation_case
     from fowtwin.validation.compare import (
         damping_sensitivity,
+        decay_periods,
         recovered_gains,
         surrogate_run,
         validation_table,
@@ -129,6 +130,7 @@ def run_validation_compare(references, model, output, *, config, provenance):
     for df, path in (
         (damping_sensitivity(table), output.sensitivity),
         (recovered_gains(refs["scheduled"]), output.gains),
+        (decay_periods(*pairs["decay"]), output.decay),
     ):
         write_table(df, path, md_path=Path(path).with_suffix(".md"), provenance=prov)
     save_figure(
