@@ -164,6 +164,7 @@ validation:
   dt: 0.1                    # output step of the reference runs [s]
   sea_states: [SS1, SS2, SS3, SS4]
   zeta: {light: 0.1, heavy: 0.8}   # TMD damping ratios (eq. 9), K tuned to each Tp (eq. 8)
+  tuning_period_factor: 1.0  # TMD tuning period = this x Tp [-]
   scheduled:                 # one scheduled K/C case: K/C steps every window_s
     sea_state: SS3
     periods_s: [10.0, 12.8, 16.0, 28.0]

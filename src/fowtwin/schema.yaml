@@ -815,6 +815,11 @@ properties:
         properties:
           light: {type: number, minimum: 0, default: 0.1, description: 'light damping ratio [-]'}
           heavy: {type: number, minimum: 0, default: 0.8, description: 'heavy damping ratio [-]'}
+      tuning_period_factor:
+        type: number
+        exclusiveMinimum: 0
+        default: 1.0
+        description: TMD tuning period of the sea-state cases as a multiple of the block's Tp (eq. 8) [-]
       scheduled:
         type: object
         additionalProperties: false

@@ -3,7 +3,8 @@
 Case names (the ``{vcase}`` of ``results/validation/{engine}/{vcase}.nc``):
 
 - ``{SS}_{level}``: the sea state ``SS`` (a ``sea_states`` block) for ``lead_in_s +
-  duration_s`` from rest, the three TMDs tuned to the block's Tp (eq. 8) at the damping
+  duration_s`` from rest, the three TMDs tuned to ``tuning_period_factor`` times the
+  block's Tp (eq. 8) at the damping
   ratio of ``level`` (``zeta.light`` or ``zeta.heavy``, eq. 9), full fidelity;
 - ``scheduled``: the sea ``scheduled.sea_state`` with a K/C schedule that steps through
   ``scheduled.periods_s`` and ``scheduled.zeta`` every ``scheduled.window_s``;
@@ -133,7 +134,8 @@ def validation_case(name, validation, sea_states, synthesis, *, tmd_mass):
     else:
         ss, level = name.rsplit("_", 1)
         fidelity = "full"
-    k = stiffness_from_period(float(sea_states[ss]["Tp"]), tmd_mass)
+    period = float(validation["tuning_period_factor"]) * float(sea_states[ss]["Tp"])
+    k = stiffness_from_period(period, tmd_mass)
     c = damping_from_ratio(float(validation["zeta"][level]), k, tmd_mass)
     eta = _train(ss, sea_states[ss], validation, synthesis)
     return Case(eta, constant_schedule([k] * 3, [c] * 3), fidelity, dt, name=name)
