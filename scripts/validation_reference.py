@@ -9,5 +9,6 @@ from fowtwin.validation import reference_for_case
 script_logger(snakemake.log[0])
 case = case_from_dataset(read_dataset(snakemake.input.case))
 source = snakemake.input.get("run") or snakemake.input.committed
-ref = reference_for_case(read_dataset(source), case, source=source)
+start = 0.0 if case.name == "decay" else snakemake.params.lead_in_s
+ref = reference_for_case(read_dataset(source), case, source=source, start_s=start)
 write_dataset(ref, snakemake.output.reference, provenance=snakemake.params.provenance)

@@ -63,6 +63,7 @@ if config["validation"]["reference"] == "openfast":
         log:
             "logs/validation/validation_reference/{vcase}.log",
         params:
+            lead_in_s=config["validation"]["lead_in_s"],
             provenance=prov(*VALIDATION_KEYS),
         script:
             "../../scripts/validation_reference.py"

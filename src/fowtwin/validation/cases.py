@@ -45,12 +45,12 @@ LEVELS = ("light", "heavy")
 #: Kinds of validation case besides the sea-state ones.
 CASE_KINDS = ("sea_state", "scheduled", "simplified", "decay")
 
-#: Channels kept in a compact reference copy (besides the elevation and the schedule).
-COMPACT_CHANNELS = (
-    "PtfmSurge",
-    "PtfmHeave",
-    "PtfmPitch",
-    "TwrBsMyt",
+#: Channels kept in a compact reference copy (besides the elevation and the schedule): the
+#: compared ones; the scheduled case also keeps every TMD's stroke, velocity and force (the
+#: K and C they recover).
+COMPACT_CHANNELS = ("PtfmSurge", "PtfmHeave", "PtfmPitch", "TwrBsMyt", "SStC1_ZQ")
+SCHEDULED_CHANNELS = (
+    *COMPACT_CHANNELS[:4],
     *(f"SStC{n}_{q}" for q in ("ZQ", "ZQD", "Fzl") for n in (1, 2, 3)),
 )
 
@@ -141,9 +141,10 @@ def validation_case(name, validation, sea_states, synthesis, *, tmd_mass):
     return Case(eta, constant_schedule([k] * 3, [c] * 3), fidelity, dt, name=name)
 
 
-def compact_reference(run, case, *, step=2):
+def compact_reference(run, case, *, step=2, start_s=0.0):
     """A compact copy of a reference run for ``tests/data``: float32, the compared channels
-    every ``step``-th sample, with the case's elevation (full rate) and schedule.
+    every ``step``-th sample from ``start_s`` on, with the case's elevation (full rate, from
+    0) and schedule.
 
     Parameters
     ----------
@@ -152,6 +153,8 @@ def compact_reference(run, case, *, step=2):
     case : fowtwin.engines.Case
     step : int
         Decimation of the output channels (their content is below 0.5 Hz). [-]
+    start_s : float
+        First time kept of the channels (the lead-in is not analysed). [s]
 
     Returns
     -------
@@ -159,8 +162,10 @@ def compact_reference(run, case, *, step=2):
         ``Wave1Elev_input`` on ``input_time``, ``stiffness``/``damping`` on
         (``schedule_time``, ``tmd``), the channels on ``time``; the run's attrs.
     """
-    keep = [c for c in COMPACT_CHANNELS if c in run]
-    out = run[keep].isel(time=slice(None, None, int(step))).astype("float32")
+    names = SCHEDULED_CHANNELS if case.name == "scheduled" else COMPACT_CHANNELS
+    keep = [c for c in names if c in run]
+    out = run[keep].sel(time=slice(float(start_s) - 1e-9, None))
+    out = out.isel(time=slice(None, None, int(step))).astype("float32")
     eta = case.elevation.astype("float32").rename({"time": "input_time"})
     out["Wave1Elev_input"] = eta
     out["stiffness"] = case.schedule["stiffness"].rename({"time": "schedule_time"})
@@ -183,7 +188,7 @@ def compact_reference(run, case, *, step=2):
     return out
 
 
-def reference_for_case(ds, case, *, source):
+def reference_for_case(ds, case, *, source, start_s=0.0):
     """The compact reference of ``case`` from a run or a committed copy (``ds``).
 
     Parameters
@@ -193,6 +198,8 @@ def reference_for_case(ds, case, *, source):
     case : fowtwin.engines.Case
     source : str
         Where ``ds`` came from (named in errors).
+    start_s : float
+        First time kept when compacting a run (:func:`compact_reference`). [s]
 
     Returns
     -------
@@ -218,4 +225,4 @@ def reference_for_case(ds, case, *, source):
         )
     if "Wave1Elev_input" in ds:
         return ds
-    return compact_reference(ds, case)
+    return compact_reference(ds, case, start_s=start_s)
