@@ -59,6 +59,7 @@ from fowtwin.engines.surrogate.cases import (
     _check_gain_sets,
     _check_initial,
     _simulate_one,
+    with_tmd_second_order,
 )
 from fowtwin.engines.surrogate.channels import (
     assemble,
@@ -66,7 +67,11 @@ from fowtwin.engines.surrogate.channels import (
     fd_rows,
     row_plan,
 )
-from fowtwin.engines.surrogate.forces import _forces_on_grid, wave_forces
+from fowtwin.engines.surrogate.forces import (
+    _forces_on_grid,
+    tmd_second_order,
+    wave_forces,
+)
 from fowtwin.engines.surrogate.frequency import _solve_fd, band_drag, rao, record_band
 from fowtwin.engines.surrogate.modal import (
     Intervals,
@@ -118,9 +123,13 @@ def simulate(
     model : path, xarray.Dataset or SurrogateModel
         ``results/model/surrogate.nc`` (see :func:`load_model`).
     second_order : bool, optional
-        Include the difference-frequency force; default True (both fidelities).
-    initial_state : {"rest", "periodic"}
-        Start at rest in the static equilibrium (as OpenFAST), or in the periodic steady state
+        Include the second-order loads: the difference-frequency wave force (full QTF) and
+        the TMD masses' own second-order loads
+        (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order`); default True (both
+        fidelities). False gives the exactly linear model.
+    initial_state : {"rest", "deck", "periodic"}
+        Start at rest in the static equilibrium, at rest in the deck's initial pose (where
+        OpenFAST starts), or in the periodic steady state
         of the record (constant schedules only; equals :func:`simulate_constant` with
         ``initial_state="periodic"``).
     channels : sequence of str, optional
@@ -207,11 +216,16 @@ def _constant_rest(m, rec, so, k, c, b_eq, rows):
     _prepare(m, Intervals(None, None, k, c, b_eq), np.ones(p, bool), sy)
     for i in range(p):
         one = Intervals([0], [rec.n_steps], k[i : i + 1], c[i : i + 1], b_eq[i])
-        y[i] = run_intervals(m, f, one, sy, "rest")
+        f_i = (
+            with_tmd_second_order(m, f, one, rec, "batch", sy.cache, "rest")
+            if so
+            else f
+        )
+        y[i] = run_intervals(m, f_i, one, sy, "rest")
     return y
 
 
-def _constant_periodic(m, rec, band, k, c, b_eq, rows, locked):
+def _constant_periodic(m, rec, band, k, c, b_eq, rows, locked, so=True):
     """Rows (P, t, rows) of constant sets in the periodic steady state, solved in the
     frequency domain for a chunk of sets at a time."""
     p = k.shape[0]
@@ -219,8 +233,32 @@ def _constant_periodic(m, rec, band, k, c, b_eq, rows, locked):
     for i in range(0, p, _CHUNK):
         sl = slice(i, i + _CHUNK)
         q, u = _solve_fd(m, band.w, band.spec, k[sl], c[sl], b_eq[sl], locked)
+        if so and not locked:
+            q2, u2 = _solve_fd(
+                m,
+                band.w,
+                _second_order_spectrum(m, rec, band, q, u),
+                k[sl],
+                c[sl],
+                b_eq[sl],
+            )
+            q, u = q + q2, u + u2
         fd_rows(m, y[:, sl], rows, q, u, band, rec)
     return np.moveaxis(y, 0, -1)
+
+
+def _second_order_spectrum(m, rec, band, q, u):
+    """The band spectrum (P, nb, 3) of the TMDs' second-order hull loads
+    (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order`) of the periodic response
+    q, u (P, nb, 3) (one period of the record on the output grid)."""
+
+    def series(x):
+        full = np.zeros((x.shape[0], rec.n_f // 2 + 1, x.shape[2]), complex)
+        full[:, band.index] = x
+        return np.fft.irfft(full, n=rec.n_f, axis=1) * (rec.n_f / rec.n)
+
+    loads = tmd_second_order(m, series(q), series(u), rec.dt)
+    return np.fft.rfft(loads, axis=1)[:, band.index] * (rec.n / rec.n_f)
 
 
 def simulate_constant(
@@ -313,7 +351,7 @@ def simulate_constant(
     if initial_state == "rest":
         y = _constant_rest(m, rec, so, k, c, b_eq, rows)
     else:
-        y = _constant_periodic(m, rec, band, k, c, b_eq, rows, locked)
+        y = _constant_periodic(m, rec, band, k, c, b_eq, rows, locked, so)
     p = k.shape[0]
     eta_t = np.broadcast_to(np.interp(rec.time, rec.t_e, rec.eta), (p, rec.n_steps))
     data = assemble(m, rows, y, names, k[:, None, :], c[:, None, :], eta_t)

@@ -25,8 +25,13 @@ import numpy as np
 import xarray as xr
 
 from fowtwin.engines import FIDELITIES, TMDS, check_gains
-from fowtwin.engines.surrogate.channels import VELOCITY_ROWS, assemble, row_plan
-from fowtwin.engines.surrogate.forces import _fine_n, _forces_on_grid
+from fowtwin.engines.surrogate.channels import (
+    VELOCITY_ROWS,
+    _mirror,
+    assemble,
+    row_plan,
+)
+from fowtwin.engines.surrogate.forces import _fine_n, _forces_on_grid, tmd_second_order
 from fowtwin.engines.surrogate.frequency import (
     _solve_fd,
     band_drag,
@@ -270,6 +275,22 @@ def _attrs(m, fidelity, case_id, second_order, initial):
     }
 
 
+def _RESPONSE_ROWS(m):  # noqa: N802
+    """Rows of the hull displacements and the (mirrored) TMD strokes."""
+    return [("q", 0), ("q", 1), ("q", 2), ("u", 0), ("u", 1), ("u", _mirror(m)[2])]
+
+
+def with_tmd_second_order(m, f, iv, rec, cid, cache, initial):
+    """The hull forces ``f`` plus the TMDs' second-order loads
+    (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order`) of the first-order
+    response to ``f`` on the intervals ``iv`` (one extra pass of the recursion)."""
+    first = Systems(_RESPONSE_ROWS(m), rec.dt, cid, cache)
+    r1 = run_intervals(m, f, iv, first, initial)
+    out = f.copy()
+    out[: rec.n_steps] += tmd_second_order(m, r1[:, :3], r1[:, 3:6], rec.dt)
+    return out
+
+
 def _simulate_one(m, case, names, options, cache):
     """One case; ``options`` = (second_order, initial_state, drag_window, stroke_limit),
     ``cache`` the propagators shared by the cases of a batch."""
@@ -308,6 +329,8 @@ def _simulate_one(m, case, names, options, cache):
             f"stochastic, per {drag_window:g} s window (sigma_v of the response at the "
             "mean TMD setting in each window; one correction pass)"
         )
+    if so and not locked:  # second order: the QTF wave loads and the TMDs' own
+        f = with_tmd_second_order(m, f, iv, rec, cid, cache, initial_state)
     sy = Systems(row_plan(m, names), rec.dt, cid, {} if locked else cache)
     y = run_intervals(m_run, f, iv, sy, initial_state)
     k_t = np.repeat(iv.stiffness, iv.lengths, axis=0)

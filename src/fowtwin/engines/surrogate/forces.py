@@ -184,3 +184,63 @@ def _forces_on_grid(m, eta, dt_e, dt, second_order):
 def _spectrum_cached(m, eta, dt_e, dt, second_order):
     _forces_on_grid(m, eta, dt_e, dt, second_order)
     return m.lru("forces", _record_key(eta, dt_e, dt, second_order), None, size=6)[1]
+
+
+def tmd_second_order(m, q, u, dt):
+    """Second-order hull loads of the TMD masses moving along their strokes.
+
+    A TMD mass rides ``u_i`` above its column point (x_i, z_t): its horizontal inertia and
+    the along-x component of gravity in the pitched hull frame act at the displaced height,
+    and its vertical stroke turns with the hull. From the Lagrangian of the mass (and the
+    same terms as ServoDyn's StC, whose pitch moment is ``-F_Z_P(1) u``) the generalised
+    forces beyond first order are::
+
+        Q_surge = -sum m_i (u_i'' theta + 2 u_i' theta' + u_i theta'')
+        Q_pitch =  sum m_i u_i (g theta - x'' - z_t theta'')
+
+    with theta the total pitch (the static tilt included). They are products of
+    wave-frequency signals, so they carry difference-frequency (slow) and sum-frequency
+    content: a light damping's large strokes make a slow pitch moment of up to a quarter of
+    the wave drift moment (SS2). The engine evaluates them on its first-order response and
+    adds them to the hull forces of a second pass (a perturbation step).
+
+    Parameters
+    ----------
+    m : SurrogateModel
+    q : numpy.ndarray, shape (..., n, 3)
+        Hull displacement from the equilibrium (surge [m], heave [m], pitch [rad]).
+    u : numpy.ndarray, shape (..., n, 3)
+        TMD strokes [m].
+    dt : float
+        Sample step [s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., n, 3)
+        Surge force [N], heave force (0) [N], pitch moment [N m].
+    """
+    q = np.asarray(q, float)
+    u = np.asarray(u, float)
+    theta = q[..., 2] + m.equilibrium[2]
+    d = lambda x: np.gradient(x, dt, axis=-1)  # noqa: E731
+    th_d, x_dd = d(q[..., 2]), d(d(q[..., 0]))
+    th_dd = d(th_d)
+    mt, zt = m.m_tmd, m.z_tmd
+    u_d = d(np.moveaxis(u, -1, -2))  # (..., 3, n)
+    u_dd = d(u_d)
+    ut = np.moveaxis(u, -1, -2)
+    out = np.zeros(q.shape)
+    out[..., 0] = -np.einsum(
+        "i,...in->...n",
+        mt,
+        u_dd * theta[..., None, :]
+        + 2 * u_d * th_d[..., None, :]
+        + ut * th_dd[..., None, :],
+    )
+    acc = (
+        m.g * theta[..., None, :]
+        - x_dd[..., None, :]
+        - zt[:, None] * th_dd[..., None, :]
+    )
+    out[..., 2] = np.einsum("i,...in->...n", mt, ut * acc)
+    return out

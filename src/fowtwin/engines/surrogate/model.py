@@ -88,6 +88,10 @@ class SurrogateModel:
         return self._v("tmd_x")
 
     @cached_property
+    def z_tmd(self):
+        return self._v("tmd_z")
+
+    @cached_property
     def v_tmd(self):
         """Hull vertical displacement at TMD column i per hull DOF: (3 tmd, 3 dof)."""
         return np.stack([np.array([0.0, 1.0, -x]) for x in self.x_tmd])
