@@ -38,7 +38,10 @@ the unit mix (m + s) is the study's.
 Speed: a detector is evaluated at all instants at once. The candidate waves of every instant
 (the widest past and future windows of the search) are ranked by height once
 (:class:`WindowedWaves`); a detector then only computes weights and cumulative sums on that
-(instants × candidates) matrix, with no sorting.
+(instants × candidates) matrix, with no sorting. The GA's objective
+(:class:`DetectionObjective`) works on blocks of instants that keep only the candidates a
+past window can weigh (:class:`~fowtwin.detection.blocks.RowBlock`, one compact layout per
+window level), which gives bit-identical values several times faster.
 
 References
 ----------

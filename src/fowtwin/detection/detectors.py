@@ -11,6 +11,7 @@ from collections.abc import Callable, Mapping
 import numpy as np
 import xarray as xr
 
+from fowtwin.detection.blocks import RowBlock, block_estimates
 from fowtwin.io import read_dataset
 from fowtwin.waves import zero_upcrossing_waves
 
@@ -114,6 +115,13 @@ FORECASTS: Mapping[str, Callable] = {"designed": designed_forecast}
 
 # --- windowed candidate waves ---------------------------------------------------------------
 
+#: Instants per :class:`RowBlock` of the GA objective (its work arrays stay in the cache).
+BLOCK_INSTANTS = 128
+#: Ratio of successive past-window levels of the GA objective's compact layouts, and the
+#: deepest level (0.8^40 ≈ 1e-4 of the widest window).
+WINDOW_LEVEL_RATIO = 0.8
+MAX_WINDOW_LEVEL = 40
+
 
 class WindowedWaves:
     """Candidate waves of every instant, ranked by height once, for fast detection.
@@ -194,30 +202,48 @@ class WindowedWaves:
         # padding: a finite age older than any past window (never weighted, no inf maths)
         self.age = np.where(self.inside, self.end - t, -2.0 * self.past_max - 1.0)
 
-    def weights(self, scheme, P1, P2=0.5, P3=0.0, P4=1.0):
-        """Weight of every candidate wave at every instant, shape (K, M). [-]"""
-        _check_scheme(scheme)
+    def check_windows(self, P1, P3=0.0):
+        """Reject windows wider than the prepared ones.
+
+        Raises
+        ------
+        ValueError
+            If P1 > ``past_max`` or P3 > ``future_max``.
+        """
         if P1 > self.past_max + 1e-9:
             raise ValueError(
                 f"P1 = {P1} s exceeds the prepared past window {self.past_max} s"
             )
-        # age = end − t (≤ 0 in the past, > 0 in the future); padding never qualifies
-        past = self.past & (self.age > -P1)
-        if scheme == "pssc":
-            w = past.astype(float)
-        else:
-            b = 2.0 * P2 / P1  # eqs 5-6, as polynomial_weight, factored for speed
-            a = (1.0 - b * P1) / P1**2
-            tau = self.age + P1
-            w = tau * (a * tau + b)
-            w[~past] = 0.0
-        if scheme == "fssc" and P3 > 0:
-            if P3 > self.future_max + 1e-9:
-                raise ValueError(
-                    f"P3 = {P3} s exceeds the prepared future window {self.future_max} s"
-                )
-            w[self.future & (self.age <= P3)] += float(P4)
-        return w
+        if P3 > self.future_max + 1e-9:
+            raise ValueError(
+                f"P3 = {P3} s exceeds the prepared future window {self.future_max} s"
+            )
+
+    def blocks(self, size=None, *, past_window=None):
+        """The rows in blocks of ``size`` instants (all in one block by default).
+
+        Parameters
+        ----------
+        size : int, optional
+        past_window : float, optional
+            Longest P1 the blocks serve (see :class:`RowBlock`). [s]
+
+        Returns
+        -------
+        list of RowBlock
+        """
+        n = self.height.shape[0]
+        size = n if size is None else max(int(size), 1)
+        return [
+            RowBlock(self, k, min(k + size, n), past_window=past_window)
+            for k in range(0, max(n, 1), size)
+        ]
+
+    def weights(self, scheme, P1, P2=0.5, P3=0.0, P4=1.0):
+        """Weight of every candidate wave at every instant, shape (K, M). [-]"""
+        _check_scheme(scheme)
+        block = RowBlock(self, 0, self.height.shape[0], full_width=True)
+        return block.weights(scheme, P1, P2, P3, P4)
 
     def statistics(self, w, *, min_waves=3):
         """Weighted H1/3 and T1/3 per instant from weights on the ranked candidates.
@@ -230,27 +256,10 @@ class WindowedWaves:
         tuple of numpy.ndarray
             ``(Hs [m], Te [s], n_waves, held)`` per instant.
         """
-        cum = np.cumsum(w, 1)
-        third = cum[:, -1:] / 3.0
-        # weight of each wave inside the top third: min(cum, third) − (cum − w), ≥ 0
-        eff = np.minimum(cum, third)
-        eff -= cum
-        eff += w
-        np.maximum(eff, 0.0, out=eff)
-        norm = eff.sum(1)
-        n = np.count_nonzero(w, axis=1)
-        ok = (n >= min_waves) & (norm > 0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            hs = np.where(ok, np.einsum("ij,ij->i", eff, self.height) / norm, np.nan)
-            te = np.where(ok, np.einsum("ij,ij->i", eff, self.period) / norm, np.nan)
-        return _hold(hs, ok), _hold(te, ok), n, ~ok
-
-
-def _hold(x, ok):
-    """Forward-fill invalid entries with the last valid one (leading ones stay NaN)."""
-    idx = np.where(ok, np.arange(x.size), -1)
-    idx = np.maximum.accumulate(idx)
-    return np.where(idx >= 0, x[np.maximum(idx, 0)], np.nan)
+        block = RowBlock(self, 0, self.height.shape[0], full_width=True)
+        return block_estimates(
+            *block.sums(np.asarray(w, dtype=float)), min_waves=min_waves
+        )
 
 
 # --- detectors and objective ------------------------------------------------------------------
@@ -409,6 +418,7 @@ class DetectionObjective:
             future_max=future_max if scheme == "fssc" else 0.0,
             forecast=forecast,
         )
+        self._blocks = {}
         logger.info(
             "%s objective: %d waves, %d instants, %d candidates per instant",
             scheme,
@@ -423,10 +433,37 @@ class DetectionObjective:
         p.update(zip(self.gene_names, map(float, genes), strict=True))
         return p
 
+    def blocks(self, P1):
+        """The row blocks serving a past window P1 (built once per window level).
+
+        Levels are ``past_max · r^k`` (r = :data:`WINDOW_LEVEL_RATIO`, k ≥ 1) below the
+        widest window; P1 uses the narrowest level ≥ P1, so at most 1/r of the candidates
+        it keeps weigh 0.
+
+        Returns
+        -------
+        list of RowBlock
+        """
+        k = 0
+        while (
+            k < MAX_WINDOW_LEVEL
+            and self.windows.past_max * WINDOW_LEVEL_RATIO ** (k + 1) >= P1
+        ):
+            k += 1
+        if k not in self._blocks:
+            level = self.windows.past_max * WINDOW_LEVEL_RATIO**k if k else None
+            self._blocks[k] = self.windows.blocks(BLOCK_INSTANTS, past_window=level)
+        return self._blocks[k]
+
     def estimates(self, genes):
         """``(Hs, Te, n_waves, held)`` per instant for one gene row."""
-        w = self.windows.weights(self.scheme, **self.parameters(genes))
-        return self.windows.statistics(w, min_waves=self.min_waves)
+        p = self.parameters(genes)
+        blocks = self.blocks(p["P1"])
+        sums = [b.sums(b.weights(self.scheme, **p, out=b.work)) for b in blocks]
+        return block_estimates(
+            *(np.concatenate(x) for x in zip(*sums, strict=True)),
+            min_waves=self.min_waves,
+        )
 
     def __call__(self, genes):
         genes = np.atleast_2d(np.asarray(genes, dtype=float))
