@@ -259,6 +259,45 @@ def test_detection_objective_batch_matches_dataset(ramp_train):
         assert float(ds["detection_objective"]) == pytest.approx(v, rel=1e-12)
 
 
+@pytest.mark.parametrize("scheme", ["cssc", "fssc"])
+def test_blocked_objective_is_bit_identical_to_full_matrix(ramp_train, scheme):
+    # the GA objective's compact row blocks (one layout per past-window level) against the
+    # plain full (instants x candidates) computation: every estimate bit for bit
+    names = list(det.SCHEMES[scheme])
+    obj = det.DetectionObjective(
+        ramp_train,
+        scheme=scheme,
+        gene_names=names,
+        update_interval=30.0,
+        past_max=1200.0,
+        future_max=120.0,
+    )
+    rng = np.random.default_rng(3)
+    genes = np.column_stack(
+        [
+            rng.uniform(30.0, 1200.0, 40),
+            rng.uniform(0.0, 1.0, 40),
+            rng.uniform(30.0, 120.0, 40),
+            rng.uniform(1.0, 5.0, 40),
+        ]
+    )
+    genes[:4, :2] = [[1200.0, 0.0], [1200.0, 1.0], [30.0, 0.5], [983.04, 0.3]]
+    genes = genes[:, : len(names)]
+    assert len({id(obj.blocks(p1)) for p1 in genes[:, 0]}) > 3  # several levels used
+    full = []
+    for row in genes:
+        p = obj.parameters(row)
+        w = obj.windows.weights(scheme, **p)
+        full.append(obj.windows.statistics(w, min_waves=obj.min_waves))
+        for got, ref in zip(obj.estimates(row), full[-1], strict=True):
+            np.testing.assert_array_equal(got, ref)
+    values = obj(genes)
+    expected = [
+        det.objective(h, t, obj.hs_target, obj.tp_target) for h, t, _, _ in full
+    ]
+    assert values.tolist() == expected
+
+
 def test_objective_prefers_short_window_after_sudden_change(ramp_train):
     obj = det.DetectionObjective(
         ramp_train,
