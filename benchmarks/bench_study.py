@@ -18,6 +18,12 @@ source the benchmark reports, as medians over ``--repeat`` runs interleaved roun
 
 Run:  python benchmarks/bench_study.py --source /path/to/before --source . [--repeat 3]
       [--imports-only] [--configfile extra.yaml]      (not part of CI)
+
+The study-speed target (issue #13: the real config in <= 60 s wall on 2 cores), before vs the
+working tree, on a quiet machine (CPU time is the fairer measure on a loaded one):
+
+    git clone -q <repo> /tmp/before && git -C /tmp/before checkout <commit before>
+    python benchmarks/bench_study.py --source /tmp/before --source . --repeat 3
 """
 
 import argparse
