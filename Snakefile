@@ -19,6 +19,7 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/waves.smk"
 include: "workflow/rules/engine.smk"
 include: "workflow/rules/characterization.smk"
+include: "workflow/rules/forecast.smk"
 include: "workflow/rules/ga.smk"
 include: "workflow/rules/detection.smk"
 include: "workflow/rules/lookup.smk"
@@ -39,6 +40,7 @@ rule all:
         rules.waves.input,
         rules.engine.input,
         rules.characterization.input,
+        rules.forecast.input,
         rules.detection.input,
         rules.lookup.input,
         rules.schedule.input,

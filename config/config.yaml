@@ -92,14 +92,22 @@ characterization:
 detection:
   update_interval_s: 30      # detector update step = evaluation instants of eq. 7 [s]
   min_waves: 3               # a window with fewer waves holds the previous estimate [-]
-  forecast: designed         # FSSC future waves = the designed train itself (paper's assumption)
+  future_window_s: null      # P3 of every FSSC scheme fixed [s]; null = tuned by the GA (genes.P3)
   schemes:                   # GA problems detection_{scheme}_{test}; bounds = Table 2
     cssc:
+      detector: cssc
       generations: 40        # paper: 40 for CSSC
       genes: {P1: [100, 3600], P2: [0, 1]}        # P1 = past window [s], P2 = weight shape [-]
-    fssc:
+    fssc:                    # FSSC-perfect: future waves = the designed train (paper's assumption)
+      detector: fssc
+      forecast: designed
       generations: 60        # paper: 60 for FSSC (more genes)
       genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}  # P3 [s], P4 [-]
+    fssc_dswp:               # FSSC-dswp: future waves from the probe's linear DSWP (forecast:)
+      detector: fssc
+      forecast: dswp
+      generations: 60
+      genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}
   ga:                        # fowtwin.ga settings (schema $defs/ga_settings)
     mode: batch              # batch (vectorised populations) | scatter (one job per individual)
     population: 60           # paper: 60 individuals
@@ -115,6 +123,21 @@ detection:
     mutation_probability: 0.3
     mutation_eta: 20.0       # polynomial-mutation crowding degree [-]
     gene_mutation_probability: null   # per-gene mutation probability; null = 1/n_genes
+
+# --- Wave forecast for the FSSC-dswp (fowtwin.forecast; README "Wave forecast") -----------
+forecast:
+  probe:                     # results/waves/probes/{test}.nc
+    distance_m: 2200.0       # L: probe upstream of the hull along the wave heading [m]
+    dt: 0.1                  # probe sample step [s]
+    noise_fraction: 0.0      # white measurement noise, std as a fraction of Hs(t) [-]
+    seed: 1                  # noise seed (with the test's seed)
+    records: {}              # test -> measured probe netCDF (probe_elevation on time) instead
+  predictor:                 # linear DSWP (fowtwin.forecast.LinearWavePredictor)
+    window_s: 1000.0         # T: fitted probe window [s]; >= L / c_g,min for a nowcast
+    regularisation: 0.001    # ridge lambda relative to the mean diagonal of A^T A [-]
+    energy_fraction: 0.995   # share of the variance in the significant band (the zone) [-]
+    fallback: nan            # outside the predictable zone: nan | zero (flagged either way)
+  horizon_s: 200.0           # longest horizon of results/forecast/{test}.nc [s]; >= P3 bounds
 
 # --- Damping lookup table ("Damping Coefficient Lookup Table Interpolation", Table 4) --------
 lookup:
@@ -134,7 +157,7 @@ lookup:
 
 # --- K/C schedules (fig 9, Table 5) ----------------------------------------------------------
 schedule:
-  controllers: [fixed, cssc, fssc]  # simulated for every test
+  controllers: [fixed, cssc, fssc, fssc_dswp]  # simulated for every test (detection schemes)
   fixed_sea_state: SS2       # the fixed TMDs keep SS2's lookup tuning (design sea state)
   calibration: characterization     # f0 = a k^b from the TMD system identification (Table 5)
 

@@ -22,6 +22,7 @@ detection:                   # tiny GAs: 8 individuals, 3 generations, checkpoin
   schemes:
     cssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1]}}
     fssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
+    fssc_dswp: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
   ga: {population: 8, gens_per_step: 2}
 sweeps:                      # tiny active sweep (CI smoke and Slurm tests): 2 ramps x 2 seeds
   ramp_seed:
@@ -30,6 +31,10 @@ sweeps:                      # tiny active sweep (CI smoke and Slurm tests): 2 r
       ramp_s: {key: tests.gradual.ramp_s, values: [10, 30], units: s}
       seed: {key: tests.gradual.seed, values: [11, 21], units: "1"}
     aggregate: {file: waves/test_gradual.nc, variables: [Wave1Elev, Hs_target]}
+forecast:                    # a probe close enough for the 300 s blocks (zone up to ~33 s)
+  probe: {distance_m: 600.0, dt: 0.5}
+  predictor: {window_s: 300.0}
+  horizon_s: 130.0
 lookup:
   n_waves: 15
   ramp_s: 60

@@ -6,5 +6,5 @@ from fowtwin.workflow.detection import write_table3
 
 script_logger(snakemake.log[0])
 o = snakemake.output
-write_table3(snakemake.input.detections, o.csv, o.md)
+write_table3(snakemake.input.detections, o.csv, o.md, order=snakemake.params.schemes)
 plot_estimated_period(snakemake.params.figure_detections, o.figure)

@@ -5,7 +5,7 @@ from fowtwin.io import read_dataset, write_dataset, write_table
 from fowtwin.logs import script_logger
 from fowtwin.plots import postpro as fp
 from fowtwin.plots import save_figure
-from fowtwin.postpro import steepness_dataset, weighted_table
+from fowtwin.postpro import steepness_dataset, weighted_tables
 from fowtwin.workflow import provenance_of
 
 script_logger(snakemake.log[0])
@@ -14,7 +14,7 @@ resp, test = read_dataset(i.responses), read_dataset(i.test)
 write_dataset(
     steepness_dataset(test, window=p.window), o.steepness, provenance=p.provenance
 )
-table = weighted_table(resp)  # the responses' provenance is the table's
+table = weighted_tables(resp)  # the responses' provenance is the table's
 write_table(
     table,
     o.csv,

@@ -80,7 +80,11 @@ def test_detector_schedule_rejects_bad_periods(table):
         )
     with pytest.raises(ValueError, match="unknown controller"):
         schedule.controller_schedule(
-            "mpc", table, calibration=tmd.ideal_calibration(MASS), mass=MASS
+            "MPC-1", table, calibration=tmd.ideal_calibration(MASS), mass=MASS
+        )
+    with pytest.raises(ValueError, match="needs the detector output"):
+        schedule.controller_schedule(
+            "fssc_dswp", table, calibration=tmd.ideal_calibration(MASS), mass=MASS
         )
     with pytest.raises(ValueError, match="not in the lookup"):
         schedule.controller_schedule(

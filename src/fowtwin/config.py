@@ -295,13 +295,42 @@ def _check_lookup_schedule(config):
             f"config key 'schedule.fixed_sea_state': bad value {fixed!r}: not a defined sea "
             f"state; defined: {sorted(config.get('sea_states', {}))}"
         )
-    schemes = set(config.get("detection", {}).get("schemes", {}))
+    schemes = config.get("detection", {}).get("schemes", {})
     for c in sched.get("controllers", []):
         need = "cssc" if c == "pssc" else c
-        if c != "fixed" and need not in schemes:
+        if c == "pssc" and schemes.get("cssc", {}).get("detector", "cssc") != "cssc":
+            yield (
+                "config key 'schedule.controllers': bad value 'pssc': needs "
+                "detection.schemes.cssc with detector: cssc (PSSC takes its P1)"
+            )
+        elif c != "fixed" and need not in schemes:
             yield (
                 f"config key 'schedule.controllers': bad value {c!r}: needs detection.schemes."
                 f"{need} (defined schemes: {sorted(schemes)})"
+            )
+
+
+def _check_forecast(config):
+    """The forecast record reaches every dswp scheme's P3; measured records name tests."""
+    det = config.get("detection", {})
+    fc = config.get("forecast", {})
+    horizon = fc.get("horizon_s")
+    fixed = det.get("future_window_s")
+    for scheme, spec in det.get("schemes", {}).items():
+        if spec.get("forecast") != "dswp" or horizon is None:
+            continue
+        p3 = fixed if fixed is not None else spec.get("genes", {}).get("P3", [0, 0])[1]
+        if p3 > horizon:
+            yield (
+                f"config key 'forecast.horizon_s': bad value {horizon!r}: shorter than P3 = "
+                f"{p3!r} s of detection.schemes.{scheme} (forecast: dswp); allowed: >= {p3!r}"
+            )
+    tests = config.get("tests", {})
+    for test in fc.get("probe", {}).get("records", {}):
+        if test not in tests:
+            yield (
+                f"config key 'forecast.probe.records.{test}': bad value {test!r}: not a "
+                f"defined test; defined: {sorted(tests)}"
             )
 
 
@@ -312,6 +341,7 @@ CHECKS: list[Callable[[Mapping], object]] = [
     _check_ga,
     _check_openfast,
     _check_lookup_schedule,
+    _check_forecast,
 ]
 
 

@@ -38,12 +38,15 @@ __all__ = [
     "bin_areas",
     "bin_ratio",
     "block_spans",
+    "comparisons",
     "energy_weighted_mean",
     "height_period_fit",
     "moving_average",
     "response_operator",
     "split_by_block",
     "wave_steepness",
+    "weighted_ratio",
+    "weighted_tables",
 ]
 
 
@@ -253,12 +256,31 @@ def energy_weighted_mean(ratio, period, *, axis=-1):
 #: Degrees of freedom compared in figs 15-18 and Table 7 (OpenFAST channel names).
 DOFS = ("PtfmHeave", "PtfmPitch", "TwrBsMyt")
 
-#: Controller comparisons of figs 16 and 18: (name, numerator, denominator).
-COMPARISONS = (
-    ("cssc/fixed", "cssc", "fixed"),
-    ("fssc/fixed", "fssc", "fixed"),
-    ("fssc/cssc", "fssc", "cssc"),
-)
+
+def comparisons(controllers):
+    """Controller comparisons (figs 16 and 18, Table 7): (name, numerator, denominator).
+
+    Every controller against ``fixed`` (``cssc/fixed``, ``fssc/fixed``, ...), then every
+    forecasting controller (neither ``fixed``, ``cssc`` nor ``pssc``) against ``cssc``
+    (``fssc/cssc``, ``fssc_dswp/cssc``, ...), for the controllers present.
+
+    Parameters
+    ----------
+    controllers : sequence of str
+
+    Returns
+    -------
+    list of tuple
+    """
+    c = list(controllers)
+    out = []
+    if "fixed" in c:
+        out += [(f"{x}/fixed", x, "fixed") for x in c if x != "fixed"]
+    if "cssc" in c:
+        out += [
+            (f"{x}/cssc", x, "cssc") for x in c if x not in ("fixed", "cssc", "pssc")
+        ]
+    return out
 
 
 def response_dataset(
@@ -277,7 +299,7 @@ def response_dataset(
     weighted response and the equally weighted wave elevation are analysed over the span where
     the block's weight is positive (after ``skip_s`` of start-up transient), giving the RAO of
     :func:`response_operator`, the bin areas of :func:`bin_areas` on bins of ``bin_width``, and
-    the ratios of :data:`COMPARISONS` for the controllers present.
+    the ratios of :func:`comparisons` of the controllers present.
 
     Parameters
     ----------
@@ -318,9 +340,7 @@ def response_dataset(
     edges = np.arange(0.0, freq[-1] + bin_width, bin_width)
     centres = 0.5 * (edges[1:] + edges[:-1])
     areas = bin_areas(freq, r, edges)
-    present = [
-        (n, a, b) for n, a, b in COMPARISONS if a in controllers and b in controllers
-    ]
+    present = comparisons(controllers)
     ratios = np.array(
         [
             bin_ratio(areas[controllers.index(a)], areas[controllers.index(b)])
@@ -457,6 +477,64 @@ def weighted_table(responses, *, comparison="fssc/cssc"):
     df["Average"] = df.mean(axis=1)
     df.loc["Average"] = df.mean(axis=0)
     return df.rename_axis("DOF").reset_index()
+
+
+def weighted_ratio(responses):
+    """Energy-weighted bin ratio of every comparison per DOF and sea state (Table 7 cells).
+
+    Parameters
+    ----------
+    responses : xarray.Dataset
+        From :func:`response_dataset`.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``weighted_ratio`` on (``comparison``, ``dof``, ``sea_state``). [-]
+    """
+    ratio = responses["bin_ratio"].transpose("comparison", "dof", "sea_state", "bin")
+    values = energy_weighted_mean(ratio.values, responses["bin_period"].values, axis=-1)
+    return xr.DataArray(
+        values,
+        dims=("comparison", "dof", "sea_state"),
+        coords={d: ratio[d].values for d in ("comparison", "dof", "sea_state")},
+        name="weighted_ratio",
+    )
+
+
+def weighted_tables(responses):
+    """Table 7 of every comparison: :func:`weighted_table` rows stacked, FSSC/CSSC first.
+
+    Parameters
+    ----------
+    responses : xarray.Dataset
+        From :func:`response_dataset`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Column ``comparison`` then the :func:`weighted_table` columns; the comparisons
+        against ``cssc`` (the study's Table 7: ``fssc/cssc``, then e.g. ``fssc_dswp/cssc``)
+        come before those against ``fixed``.
+    """
+    import pandas as pd
+
+    names = [str(c) for c in responses["comparison"].values]
+    names = sorted(names, key=lambda n: (not n.endswith("/cssc"), names.index(n)))
+    return pd.concat(
+        [
+            weighted_table(responses, comparison=n).assign(comparison=n)[
+                [
+                    "comparison",
+                    "DOF",
+                    *responses["sea_state"].values.tolist(),
+                    "Average",
+                ]
+            ]
+            for n in names
+        ],
+        ignore_index=True,
+    )
 
 
 def steepness_dataset(test, *, window=50):

@@ -4,7 +4,8 @@ Every controller holds K and C piecewise constant between updates:
 
 * ``fixed``: one K and C for the whole test, the design tuning of one sea-state block (K from
   the block's T_e by eq. 8 and the block's lookup C).
-* ``pssc`` / ``cssc`` / ``fssc``: at each detector update, the target TMD frequency is the
+* a detection scheme (``pssc``, ``cssc``, ``fssc``, ``fssc_dswp``, ... of
+  ``detection.schemes``): at each detector update, the target TMD frequency is the
   detected wave frequency f_e = 1/T_e; K follows from it (eq. 8 through the calibration),
   the damping ratio ζ is read off the lookup table at T_e (interpolated between sea-state
   blocks) and C = 2ζ√(K m) (eq. 9) with the commanded K.
@@ -19,6 +20,8 @@ only reads the calibration file (:func:`read_calibration`) and builds the schedu
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from fowtwin.engines import TMDS, make_schedule
@@ -32,8 +35,9 @@ __all__ = [
     "schedule_on_grid",
 ]
 
-#: Controller names: the fixed design tuning and the three detectors.
-CONTROLLERS = ("fixed", "pssc", "cssc", "fssc")
+#: Controller names of the study's defaults: the fixed design tuning and the detectors (any
+#: other name is a detection scheme's controller, driven by its detector output).
+CONTROLLERS = ("fixed", "pssc", "cssc", "fssc", "fssc_dswp")
 
 
 def controller_schedule(
@@ -44,7 +48,7 @@ def controller_schedule(
     Parameters
     ----------
     controller : str
-        One of :data:`CONTROLLERS`.
+        ``fixed`` or the name of a detection scheme (e.g. one of :data:`CONTROLLERS`).
     lookup : xarray.Dataset
         Damping lookup (``Te``, ``damping`` on ``sea_state``; :func:`fowtwin.lookup.lookup_table`).
     calibration : Mapping
@@ -72,8 +76,13 @@ def controller_schedule(
     ValueError
         For an unknown controller, a missing input, or a non-finite detected period.
     """
-    if controller not in CONTROLLERS:
-        raise ValueError(f"unknown controller {controller!r}; known: {CONTROLLERS}")
+    if not isinstance(controller, str) or not re.fullmatch(
+        r"[a-z][a-z0-9_]*", controller
+    ):
+        raise ValueError(
+            f"unknown controller {controller!r}: 'fixed' or a detection scheme name "
+            f"(lower-case letters, digits, _), e.g. {CONTROLLERS}"
+        )
     if controller == "fixed":
         if fixed_sea_state is None:
             raise ValueError("the fixed controller needs fixed_sea_state (e.g. 'SS2')")

@@ -185,10 +185,22 @@ $defs:
         description: probability that each gene of a mutated child changes [-]; null = 1/number of genes
   detection_scheme:
     type: object
-    description: GA problem of one detector (Table 2 bounds, generations)
+    description: >
+      GA problem of one detector (Table 2 bounds, generations); the scheme's name is its
+      controller name in schedule.controllers and its row label in Tables 3 and 7
     additionalProperties: false
-    required: [genes, generations]
+    required: [detector, genes, generations]
     properties:
+      detector:
+        enum: [cssc, fssc]
+        description: "detector of the scheme (eqs 3-7): cssc = weighted past window, fssc = plus forecast waves of (t, t + P3]"
+      forecast:
+        enum: [designed, dswp]
+        description: >
+          FSSC future waves (fssc only): designed = the designed train itself (the study's
+          perfect-knowledge assumption); dswp = zero up-crossing waves of the linear DSWP
+          forecast from the upstream probe (results/forecast/{test}.nc), cut to its
+          predictable zone
       generations:
         type: integer
         minimum: 1
@@ -203,6 +215,13 @@ $defs:
           P2: {$ref: "#/$defs/bounds"}
           P3: {$ref: "#/$defs/bounds"}
           P4: {$ref: "#/$defs/bounds"}
+    if: {properties: {detector: {const: fssc}}}
+    then:
+      required: [forecast]
+      properties: {genes: {required: [P1, P2, P3, P4]}}
+    else:
+      properties: {genes: {not: {anyOf: [{required: [P3]}, {required: [P4]}]}}}
+      not: {required: [forecast]}
 
 properties:
   study:
@@ -594,27 +613,109 @@ properties:
         minimum: 1
         default: 3
         description: fewer waves with positive weight in a window -> the previous estimate is held [-]
-      forecast:
-        enum: [designed]
-        default: designed
-        description: FSSC future waves; 'designed' = the designed wave train itself (the study's assumption)
+      future_window_s:
+        type: [number, "null"]
+        exclusiveMinimum: 0
+        default: null
+        description: >
+          P3 = Delta t_F of every fssc scheme fixed at this value [s] (the forecast horizon;
+          the value-of-forecast sweep sets it); null = tuned by the GA within genes.P3
       schemes:
         type: object
-        additionalProperties: false
         default:
-          cssc: {generations: 40, genes: {P1: [100, 3600], P2: [0, 1]}}
-          fssc: {generations: 60, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
-        description: GA-tuned detectors (PSSC is evaluated with the CSSC's best P1)
-        properties:
-          cssc:
-            allOf: [{$ref: "#/$defs/detection_scheme"}]
-          fssc:
-            allOf:
-              - {$ref: "#/$defs/detection_scheme"}
-              - properties: {genes: {required: [P1, P2, P3, P4]}}
+          cssc: {detector: cssc, generations: 40, genes: {P1: [100, 3600], P2: [0, 1]}}
+          fssc: {detector: fssc, forecast: designed, generations: 60, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
+          fssc_dswp: {detector: fssc, forecast: dswp, generations: 60, genes: {P1: [100, 3600], P2: [0, 1], P3: [30, 120], P4: [1, 5]}}
+        description: >
+          GA-tuned detection schemes by name (PSSC is evaluated with the CSSC's best P1, so
+          'pssc' and 'fixed' are reserved names)
+        minProperties: 1
+        propertyNames: {pattern: "^(?!pssc$|fixed$)[a-z][a-z0-9_]*$"}
+        additionalProperties: {$ref: "#/$defs/detection_scheme"}
       ga:
         $ref: "#/$defs/ga_settings"
         default: {}
+
+  forecast:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      wave forecast of the fssc schemes with forecast dswp (fowtwin.forecast): an upstream
+      probe (results/waves/probes/{test}.nc) and the linear DSWP of the hull elevation
+      (results/forecast/{test}.nc); the water depth is the model's water_depth
+    properties:
+      probe:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the virtual upstream probe, or measured probe records
+        properties:
+          distance_m:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 20000
+            default: 2200.0
+            description: L, probe distance upstream of the hull along the wave heading [m], (0, 20000]
+          dt:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.1
+            description: probe sample step [s], (0, 1]
+          noise_fraction:
+            type: number
+            minimum: 0
+            maximum: 1
+            default: 0.0
+            description: std of white Gaussian measurement noise as a fraction of the probe's Hs(t) [-], [0, 1]
+          seed:
+            type: integer
+            minimum: 0
+            default: 1
+            description: noise seed [-] (combined with the test's seed)
+          records:
+            type: object
+            default: {}
+            description: >
+              test name -> path of a measured probe record (netCDF with probe_elevation [m]
+              on time [s], uniform step forecast.probe.dt, covering the test) used instead of
+              the virtual probe; the record's distance is forecast.probe.distance_m
+            additionalProperties: {type: string, minLength: 1}
+      predictor:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: linear DSWP (fowtwin.forecast.LinearWavePredictor)
+        properties:
+          window_s:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 7200
+            default: 1000.0
+            description: T, fitted probe window [s], (0, 7200]; the zone includes the nowcast when T >= L / c_g,min
+          regularisation:
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.001
+            description: ridge lambda of the fit relative to the mean diagonal of A^T A [-], (0, 1]
+          energy_fraction:
+            type: number
+            exclusiveMinimum: 0.5
+            exclusiveMaximum: 1
+            default: 0.995
+            description: share of each sea state's variance in its significant band, which sets the predictable zone [-], (0.5, 1)
+          fallback:
+            enum: [nan, zero]
+            default: nan
+            description: forecast value outside the predictable zone (flagged forecast_valid = 0 either way)
+      horizon_s:
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1200
+        default: 200.0
+        description: longest horizon of results/forecast/{test}.nc [s], (0, 1200]; at least the P3 upper bound of every dswp scheme
 
   lookup:
     type: object
@@ -677,9 +778,9 @@ properties:
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [fixed, pssc, cssc, fssc]}
-        default: [fixed, cssc, fssc]
-        description: controllers simulated for every test
+        items: {type: string, pattern: "^[a-z][a-z0-9_]*$"}
+        default: [fixed, cssc, fssc, fssc_dswp]
+        description: controllers simulated for every test (fixed, pssc, or a detection.schemes name)
       fixed_sea_state:
         type: string
         default: SS2

@@ -249,6 +249,11 @@ forecast_time: {units: s, long_name: time of the predicted elevation (issue time
 true_elevation: {units: m, long_name: true wave elevation at the platform centre at the forecast time}
 forecast_error: {units: m, long_name: predicted minus true wave elevation at the platform centre}
 forecast_nrms_error: {units: "1", long_name: RMS forecast error over issue times / std of the true elevation}
+block_nrms_error: {units: "1", long_name: RMS error of the uncut forecast over a block's issue times / std of the true elevation}
+zone_min: {units: s, long_name: "shortest horizon of a block's predictable zone, L / c_g,min - T"}
+zone_max: {units: s, long_name: "longest horizon of a block's predictable zone, L / c_g,max"}
+forecast_valid_horizon: {units: s, long_name: "valid forecast horizon the FSSC-dswp used at the instant (0 = none)"}
+weighted_ratio: {units: "1", long_name: energy-weighted bin-area ratio of a comparison (Table 7 cell)}
 wavenumber: {units: rad m-1, long_name: wavenumber of linear waves (finite depth)}
 phase_velocity: {units: m s-1, long_name: phase velocity of linear waves (finite depth)}
 group_velocity: {units: m s-1, long_name: group velocity of linear waves (finite depth)}

@@ -8,6 +8,11 @@ TESTS = fw.tests(config)
 SEA_STATES = list(config["sea_states"])
 GA_SCHEMES = fw.ga_schemes(config)
 DETECTION_SCHEMES = fw.detection_schemes(config)
+# scheme -> detector, forecast source (designed | dswp) and fixed parameters
+SCHEME_SPECS = fw.scheme_specs(config)
+# tests whose forecast record a dswp scheme reads, and the forecast settings
+DSWP_TESTS = fw.dswp_tests(config)
+FORECAST = fw.forecast_settings(config)
 FIG_TEST = fw.fig_test(config)
 SYNTHESIS = fw.synthesis(config)
 SYNTHESIS_KEYS = [f"waves.{k}" for k in fw.SYNTHESIS_KEYS]

@@ -9,10 +9,14 @@ localrules:
     detection,
 
 
-# Every detector on one test: PSSC reuses the CSSC's P1.
+# Every detector on one test: PSSC reuses the CSSC's P1; the dswp schemes read the test's
+# forecast record (forecast.smk).
 rule detect_sea_state:
     input:
         train="results/waves/test_{test}.nc",
+        forecast=lambda w: (
+            [f"results/forecast/{w.test}.nc"] if w.test in DSWP_TESTS else []
+        ),
         best=expand(
             "results/ga/detection_{scheme}_{{test}}/best.nc",
             scheme=GA_SCHEMES,
@@ -27,11 +31,14 @@ rule detect_sea_state:
     params:
         schemes=DETECTION_SCHEMES,
         ga_schemes=GA_SCHEMES,
+        specs=SCHEME_SPECS,
         update_interval_s=config["detection"]["update_interval_s"],
         min_waves=config["detection"]["min_waves"],
-        forecast=config["detection"]["forecast"],
         provenance=prov(
-            "detection.update_interval_s", "detection.min_waves", "detection.forecast"
+            "detection.update_interval_s",
+            "detection.min_waves",
+            "detection.future_window_s",
+            values={"schemes": SCHEME_SPECS},
         ),
     script:
         "../../scripts/detection_run.py"
@@ -60,6 +67,7 @@ rule detection_outputs:
     log:
         "logs/detection/detection_outputs.log",
     params:
+        schemes=DETECTION_SCHEMES,
         figure_detections=expand(
             "results/detection/{scheme}_{test}.nc",
             scheme=DETECTION_SCHEMES,

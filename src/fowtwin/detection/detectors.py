@@ -374,6 +374,8 @@ class DetectionObjective:
         Widest P1 and P3 of the search. [s]
     forecast : callable, optional
     min_waves : int
+    fixed : Mapping, optional
+        Parameters held fixed (not genes), e.g. ``{"P3": 60.0}``.
     """
 
     def __init__(
@@ -387,11 +389,14 @@ class DetectionObjective:
         future_max=0.0,
         forecast=None,
         min_waves=3,
+        fixed=None,
     ):
         self.scheme = _check_scheme(scheme)
         self.gene_names = list(gene_names)
-        missing = [g for g in SCHEMES[scheme] if g not in self.gene_names]
-        unknown = [g for g in self.gene_names if g not in SCHEMES["fssc"]]
+        self.fixed = {k: float(v) for k, v in dict(fixed or {}).items()}
+        given = self.gene_names + list(self.fixed)
+        missing = [g for g in SCHEMES[scheme] if g not in given]
+        unknown = [g for g in given if g not in SCHEMES["fssc"]]
         if missing or unknown:
             raise ValueError(
                 f"{scheme} needs genes {list(SCHEMES[scheme])}; got {self.gene_names}"
@@ -419,7 +424,7 @@ class DetectionObjective:
 
     def parameters(self, genes):
         """One gene row as a {P1, P2, P3, P4} dict (neutral values for absent genes)."""
-        p = {"P1": np.nan, "P2": 0.5, "P3": 0.0, "P4": 1.0}
+        p = {"P1": np.nan, "P2": 0.5, "P3": 0.0, "P4": 1.0, **self.fixed}
         p.update(zip(self.gene_names, map(float, genes), strict=True))
         return p
 
@@ -447,6 +452,7 @@ def ga_evaluator(
     future_max_s=0.0,
     forecast="designed",
     min_waves=3,
+    fixed_genes=None,
 ):
     """Evaluator factory of the detection GAs (``"fowtwin.detection:ga_evaluator"``).
 
@@ -460,6 +466,8 @@ def ga_evaluator(
         Δu and the widest P1, P3. [s]
     forecast : str
         Name in :data:`FORECASTS`.
+    fixed_genes : Mapping, optional
+        Parameters held fixed (``detection.future_window_s``: P3).
 
     Returns
     -------
@@ -477,6 +485,7 @@ def ga_evaluator(
         future_max=future_max_s,
         forecast=_forecast(forecast),
         min_waves=min_waves,
+        fixed=fixed_genes,
     )
 
 
@@ -485,6 +494,8 @@ PARAMETER_UNITS = {"P1": "s", "P2": "1", "P3": "s", "P4": "1"}
 
 
 def _forecast(name):
+    if callable(name):  # a forecast model object (e.g. fowtwin.forecast.DswpForecast)
+        return name
     try:
         return FORECASTS[name]
     except KeyError:

@@ -46,8 +46,9 @@ def detection_dataset(
     scheme : {"pssc", "cssc", "fssc"}
     update_interval_s : float
         Δu. [s]
-    forecast : str
-        Name in :data:`FORECASTS`.
+    forecast : str or callable
+        Name in :data:`FORECASTS`, or a forecast callable with a ``name`` (e.g.
+        :class:`fowtwin.forecast.DswpForecast`).
     min_waves : int
     test : str, optional
         Test name (attribute).
@@ -81,7 +82,9 @@ def detection_dataset(
         objective(ds["Hs_detected"], ds["Te_detected"], hs_t, tp_t),
     )
     ds.attrs.update(
-        scheme=scheme, forecast=forecast, update_interval_s=float(update_interval_s)
+        scheme=scheme,
+        forecast=getattr(forecast, "name", forecast),
+        update_interval_s=float(update_interval_s),
     )
     if test is not None:
         ds.attrs["test"] = str(test)
@@ -95,7 +98,7 @@ def detection_dataset(
     return ds
 
 
-def best_parameters(best, scheme):
+def best_parameters(best, scheme, fixed=None):
     """P1..P4 of a GA result (``ga/{problem}/best.nc``) for a scheme.
 
     Parameters
@@ -105,6 +108,8 @@ def best_parameters(best, scheme):
     scheme : {"pssc", "cssc", "fssc"}
         The scheme to evaluate; its parameters must be genes of the result (PSSC takes the
         P1 of a CSSC result).
+    fixed : Mapping, optional
+        Parameters held fixed in the GA (not genes of the result).
 
     Returns
     -------
@@ -117,6 +122,7 @@ def best_parameters(best, scheme):
             strict=True,
         )
     )
+    genes.update(dict(fixed or {}))
     missing = [k for k in SCHEMES[_check_scheme(scheme)] if k not in genes]
     if missing:
         raise ValueError(

@@ -16,6 +16,7 @@ module                                 figures of the reference study [1]_
 :mod:`fowtwin.plots.characterization`  figs 12-13 (mooring offset, free decays)
 :mod:`fowtwin.plots.postpro`           figs 14-18 (split response, RAO, ratios, steepness)
 :mod:`fowtwin.plots.sweeps`            sweep summaries (not in the study)
+:mod:`fowtwin.plots.forecast`          forecast error and value (not in the study)
 =====================================  ==========================================
 
 References

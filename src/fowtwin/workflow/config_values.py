@@ -17,12 +17,16 @@ __all__ = [
     "config_values",
     "controllers",
     "detection_schemes",
+    "dswp_tests",
     "fig_test",
+    "forecast_settings",
     "ga_schemes",
     "inherit_engine",
     "provenance_of",
+    "probe_record_inputs",
     "provenance",
     "reference_trains",
+    "scheme_specs",
     "synthesis",
     "tests",
     "tuned_scheme",
@@ -63,6 +67,60 @@ def ga_schemes(config):
 def detection_schemes(config):
     """Every detector that runs: the GA-tuned schemes plus PSSC (CSSC's P1). (list of str)"""
     return [*ga_schemes(config), "pssc"]
+
+
+def scheme_specs(config):
+    """How each detection scheme runs: detector, forecast source and fixed parameters.
+
+    Returns
+    -------
+    dict
+        Scheme name (:func:`detection_schemes`) -> ``{"detector": pssc | cssc | fssc,
+        "forecast": designed | dswp | None, "fixed": {"P3": ...} or {}}``; ``fixed`` holds
+        ``detection.future_window_s`` for the fssc schemes when it is set.
+    """
+    det = config["detection"]
+    p3 = det.get("future_window_s")
+    out = {}
+    for name, spec in det["schemes"].items():
+        fssc = spec["detector"] == "fssc"
+        out[name] = {
+            "detector": spec["detector"],
+            "forecast": spec.get("forecast") if fssc else None,
+            "fixed": {"P3": float(p3)} if fssc and p3 is not None else {},
+        }
+    out["pssc"] = {"detector": "pssc", "forecast": None, "fixed": {}}
+    return out
+
+
+def dswp_tests(config):
+    """Tests whose forecast record a scheme uses (every test if a scheme has forecast dswp). (list)"""
+    dswp = any(
+        s.get("forecast") == "dswp" for s in config["detection"]["schemes"].values()
+    )
+    return tests(config) if dswp else []
+
+
+def forecast_settings(config):
+    """The ``forecast`` section as the forecast rules pass it (without the measured records). (dict)"""
+    fc = config["forecast"]
+    return {
+        "probe": {k: v for k, v in fc["probe"].items() if k != "records"},
+        "predictor": dict(fc["predictor"]),
+        "horizon_s": float(fc["horizon_s"]),
+    }
+
+
+def probe_record_inputs(config, test):
+    """The measured probe record of a test and its train (``forecast.probe.records``). (dict)
+
+    Empty when the test uses the virtual probe; else ``record`` (the file, a rule input so
+    that a new file reruns the stage) and ``train`` (the test train it must cover).
+    """
+    record = config["forecast"]["probe"]["records"].get(test)
+    if record is None:
+        return {}
+    return {"record": record, "train": f"results/waves/test_{test}.nc"}
 
 
 def tuned_scheme(scheme):

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from fowtwin.detection import PARAMETER_UNITS
 from fowtwin.errors import ConfigError
 from fowtwin.ga.problem import failure_policy, problem_settings
-from fowtwin.workflow.config_values import provenance, tests
+from fowtwin.workflow.config_values import provenance, scheme_specs, tests
 from fowtwin.workflow.engines import engine_inputs, engine_settings, resolved_engine
 from fowtwin.workflow.ga import GAProblemSpec
 
@@ -62,28 +62,41 @@ def detection_problem(config: Mapping, scheme: str, test: str):
         k: {"low": float(lo), "high": float(hi), "units": PARAMETER_UNITS[k]}
         for k, (lo, hi) in dict(spec["genes"]).items()
     }
+    run = scheme_specs(config)[scheme]
+    fixed = run["fixed"]
+    future_max = fixed.get("P3", bounds["P3"]["high"] if "P3" in bounds else 0.0)
+    for gene in fixed:
+        del bounds[gene]
     keys = [
         f"detection.schemes.{scheme}",
         "detection.ga",
         "detection.update_interval_s",
         "detection.min_waves",
-        "detection.forecast",
+        "detection.future_window_s",
     ]
+    inputs = {"train": f"results/waves/test_{test}.nc"}
+    options = {
+        "scheme": run["detector"],
+        "gene_names": list(bounds),
+        "update_interval_s": float(det["update_interval_s"]),
+        "past_max_s": bounds["P1"]["high"],
+        "future_max_s": future_max,
+        "min_waves": int(det["min_waves"]),
+        "fixed_genes": fixed,
+    }
+    if run["forecast"] == "dswp":
+        evaluator = "fowtwin.forecast.fssc:ga_evaluator"
+        inputs["forecast"] = f"results/forecast/{test}.nc"
+    else:
+        evaluator = "fowtwin.detection:ga_evaluator"
+        options["forecast"] = run["forecast"] or "designed"
     return GAProblemSpec(
         name=f"detection_{scheme}_{test}",
         settings=problem_settings(bounds, det["ga"], generations=spec["generations"]),
         mode=det["ga"].get("mode", "batch"),
-        evaluator="fowtwin.detection:ga_evaluator",
-        inputs={"train": f"results/waves/test_{test}.nc"},
-        options={
-            "scheme": scheme,
-            "gene_names": list(bounds),
-            "update_interval_s": float(det["update_interval_s"]),
-            "past_max_s": bounds["P1"]["high"],
-            "future_max_s": bounds["P3"]["high"] if "P3" in bounds else 0.0,
-            "forecast": det["forecast"],
-            "min_waves": int(det["min_waves"]),
-        },
+        evaluator=evaluator,
+        inputs=inputs,
+        options=options,
         provenance=provenance(config, keys),
         failure=failure_policy(det["ga"]),
     )
