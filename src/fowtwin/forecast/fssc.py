@@ -1,7 +1,7 @@
 """FSSC on the real forecast: the probe predictor of a test, its forecast record, and the
 future waves the FSSC takes from it (``detection.schemes.<name>.forecast: dswp``) ([1]_, [2]_).
 
-* :func:`test_predictor`: one :class:`~fowtwin.forecast.LinearWavePredictor` for a whole
+* :func:`record_predictor`: one :class:`~fowtwin.forecast.LinearWavePredictor` for a whole
   sea-state-varying test: the fitted band spans every block's cut-offs, the predictable
   zone is that of the union of the blocks' significant bands (the most restrictive zone).
 * :func:`forecast_record`: the forecast issued at every detector update instant, cut to the
@@ -49,7 +49,7 @@ __all__ = [
     "forecast_record",
     "forecast_source",
     "ga_evaluator",
-    "test_predictor",
+    "record_predictor",
 ]
 
 #: Measured hull elevation before t_k spliced in front of the forecast, so that the wave
@@ -92,7 +92,7 @@ def block_bands(sea_states, sequence, *, seed, energy_fraction=0.995, **synthesi
     return out
 
 
-def test_predictor(bands, sea_states, *, distance_m, depth_m, dt, predictor, horizon):
+def record_predictor(bands, sea_states, *, distance_m, depth_m, dt, predictor, horizon):
     """The linear DSWP of one test: fitted band = the blocks' cut-offs, zone = their union.
 
     Parameters
@@ -157,7 +157,7 @@ def forecast_record(predictor, probe, train, instants, horizon, bands):
     Parameters
     ----------
     predictor : LinearWavePredictor
-        From :func:`test_predictor`.
+        From :func:`record_predictor`.
     probe : xarray.Dataset
         ``probe_elevation`` on ``time`` (``results/waves/probes/{test}.nc``).
     train : xarray.Dataset

@@ -20,7 +20,7 @@ import numpy as np
 from fowtwin.detection import evaluation_instants
 from fowtwin.errors import DatasetError
 from fowtwin.forecast import probe_test_train
-from fowtwin.forecast.fssc import block_bands, forecast_record, test_predictor
+from fowtwin.forecast.fssc import block_bands, forecast_record, record_predictor
 from fowtwin.io import read_dataset, write_dataset
 
 logger = logging.getLogger(__name__)
@@ -202,7 +202,7 @@ def write_forecast(
         energy_fraction=settings["predictor"]["energy_fraction"],
         **synthesis,
     )
-    predictor = test_predictor(
+    predictor = record_predictor(
         bands,
         sea_states,
         distance_m=float(pr.attrs["probe_distance_m"]),
