@@ -133,7 +133,7 @@ forecast:
     seed: 1                  # noise seed (with the test's seed)
     records: {}              # test -> measured probe netCDF (probe_elevation on time) instead
   predictor:                 # linear DSWP (fowtwin.forecast.LinearWavePredictor)
-    window_s: 1000.0         # T: fitted probe window [s]; >= L / c_g,min for a nowcast
+    window_s: null           # T: fitted probe window [s]; null = L / c_g,min (zone from the nowcast)
     regularisation: 0.001    # ridge lambda relative to the mean diagonal of A^T A [-]
     energy_fraction: 0.995   # share of the variance in the significant band (the zone) [-]
     fallback: nan            # outside the predictable zone: nan | zero (flagged either way)
@@ -187,3 +187,13 @@ sweeps:
       file: runs/fssc_gradual.nc
       variables: [PtfmPitch, PtfmHeave]
       statistic: std         # per-point summary in the figure: std | mean | max | min | rms
+  forecast_value:            # what the forecast is worth: FSSC/CSSC vs P3 and probe distance
+    active: false            # opt-in: snakemake forecast_value --configfile config/forecast_value.yaml
+    combine: grid
+    parameters:
+      distance_m: {key: forecast.probe.distance_m, values: [1000.0, 2200.0, 3300.0], units: m}
+      P3: {key: detection.future_window_s, values: [40.0, 80.0, 120.0], units: s}
+    aggregate:               # Table 7 cells of every comparison of test 1
+      file: postpro/responses_gradual.nc
+      variables: [weighted_ratio]
+      statistic: mean

@@ -689,11 +689,14 @@ properties:
         description: linear DSWP (fowtwin.forecast.LinearWavePredictor)
         properties:
           window_s:
-            type: number
+            type: [number, "null"]
             exclusiveMinimum: 0
             maximum: 7200
-            default: 1000.0
-            description: T, fitted probe window [s], (0, 7200]; the zone includes the nowcast when T >= L / c_g,min
+            default: null
+            description: >
+              T, fitted probe window [s], (0, 7200]; the zone includes the nowcast when
+              T >= L / c_g,min; null = that shortest window (L / c_g,min of the test's
+              significant band, rounded up to 10 s), e.g. when a sweep varies L
           regularisation:
             type: number
             exclusiveMinimum: 0

@@ -79,3 +79,33 @@ rule forecast:
         expand("results/waves/probes/{test}.nc", test=TESTS),
         expand("results/forecast/{test}.nc", test=TESTS),
         rules.forecast_figure.output,
+
+
+# What the forecast is worth (opt-in: `snakemake forecast_value --configfile
+# config/forecast_value.yaml`): the weighted FSSC/CSSC ratio of Table 7 over the sweep
+# sweeps.forecast_value (probe distance x fixed P3, sweeps.smk), perfect and dswp forecasts.
+if config["sweeps"].get("forecast_value", {}).get("active"):
+
+    localrules:
+        forecast_value,
+
+    rule forecast_value:
+        input:
+            sweep="results/sweeps/forecast_value.nc",
+        output:
+            csv=report(
+                "results/tables/forecast_value.csv",
+                caption="../report/forecast_value.rst",
+                category="Forecast",
+            ),
+            md="results/tables/forecast_value.md",
+            provenance="results/tables/forecast_value.provenance.yaml",
+            figure=report(
+                "results/figures/forecast_value.png",
+                caption="../report/forecast_value.rst",
+                category="Forecast",
+            ),
+        log:
+            "logs/forecast/forecast_value.log",
+        script:
+            "../../scripts/forecast_value.py"

@@ -59,7 +59,12 @@ from fowtwin.detection.detectors import (
     objective,
     polynomial_weight,
 )
-from fowtwin.detection.outputs import best_parameters, detection_dataset, table3
+from fowtwin.detection.outputs import (
+    best_parameters,
+    detection_dataset,
+    scheme_label,
+    table3,
+)
 
 __all__ = [
     "FORECASTS",
@@ -75,5 +80,6 @@ __all__ = [
     "objective",
     "polynomial_weight",
     "best_parameters",
+    "scheme_label",
     "table3",
 ]

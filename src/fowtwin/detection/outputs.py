@@ -131,6 +131,12 @@ def best_parameters(best, scheme, fixed=None):
     return {k: genes[k] for k in SCHEMES[scheme]}
 
 
+def scheme_label(name):
+    """Row label of a detection scheme: ``cssc`` -> ``CSSC``, ``fssc_dswp`` -> ``FSSC-dswp``. (str)"""
+    head, _, tail = str(name).partition("_")
+    return head.upper() + (f"-{tail}" if tail else "")
+
+
 def table3(datasets):
     """Table 3 of the study from detection datasets.
 
@@ -142,13 +148,14 @@ def table3(datasets):
     Returns
     -------
     pandas.DataFrame
-        Columns ``scheme, test, P1, P2, P3, P4, Obj`` (NaN = not a parameter of the scheme).
+        Columns ``scheme, test, P1, P2, P3, P4, Obj`` (NaN = not a parameter of the scheme);
+        ``scheme`` is :func:`scheme_label` of the dataset's scheme (``FSSC-dswp``).
     """
     rows = []
     for ds in datasets:
         rows.append(
             {
-                "scheme": ds.attrs["scheme"].upper(),
+                "scheme": scheme_label(ds.attrs["scheme"]),
                 "test": ds.attrs.get("test", ""),
                 **{k: float(ds[k]) for k in SCHEMES["fssc"]},
                 "Obj": float(ds["detection_objective"]),

@@ -32,6 +32,7 @@ import warnings
 import numpy as np
 import xarray as xr
 
+from fowtwin.forecast.dispersion import group_velocity
 from fowtwin.forecast.dswp import (
     LinearWavePredictor,
     forecast_error,
@@ -51,6 +52,9 @@ __all__ = [
     "ga_evaluator",
     "record_predictor",
 ]
+
+#: Rounding step of the automatic probe window (``forecast.predictor.window_s: null``). [s]
+_WINDOW_STEP_S = 10.0
 
 #: Measured hull elevation before t_k spliced in front of the forecast, so that the wave
 #: running at t_k is complete (longer than any wave period of the study). [s]
@@ -108,6 +112,8 @@ def record_predictor(bands, sea_states, *, distance_m, depth_m, dt, predictor, h
     predictor : Mapping
         ``window_s`` [s], ``regularisation`` [-], ``fallback`` (config
         ``forecast.predictor``; ``energy_fraction`` is used by :func:`block_bands`).
+        ``window_s`` None: L / c_g,min of the zone band rounded up to 10 s, the shortest
+        window whose zone starts at the nowcast (:func:`fowtwin.forecast.predictable_zone`).
     horizon : array-like
         Default horizons (their operator is precomputed). [s]
 
@@ -121,10 +127,14 @@ def record_predictor(bands, sea_states, *, distance_m, depth_m, dt, predictor, h
         max(sea_states[n]["f_high"] for n in names),
     )
     zone_band = (min(b[0] for b in bands.values()), max(b[1] for b in bands.values()))
+    window = predictor["window_s"]
+    if window is None:  # the shortest window whose zone includes the nowcast τ = 0
+        slowest = float(group_velocity(zone_band[1], depth_m))
+        window = _WINDOW_STEP_S * np.ceil(distance_m / slowest / _WINDOW_STEP_S)
     return LinearWavePredictor(
         distance_m,
         depth_m,
-        window_s=predictor["window_s"],
+        window_s=window,
         dt=dt,
         band=band,
         zone_band=zone_band,

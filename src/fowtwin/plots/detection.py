@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import matplotlib.pyplot as plt
 
+from fowtwin.detection import scheme_label
 from fowtwin.io import read_dataset
 from fowtwin.plots._common import save_figure
 
@@ -17,7 +18,7 @@ __all__ = [
     "plot_estimated_period",
 ]
 
-_STYLE = {"pssc": ":", "cssc": "-", "fssc": "--"}
+_STYLE = {"pssc": ":", "cssc": "-", "fssc": "--", "fssc_dswp": "-."}
 
 
 def fig06_estimated_period(detections):
@@ -39,7 +40,7 @@ def fig06_estimated_period(detections):
     axes[1].plot(t_h, first["Hs_target"], "k", lw=2, label="designed Hs")
     for ds in detections:
         s = ds.attrs["scheme"]
-        lab = f"{s.upper()} (Obj {float(ds['detection_objective']):.3g})"
+        lab = f"{scheme_label(s)} (Obj {float(ds['detection_objective']):.3g})"
         th = ds["time"].values / 3600.0
         axes[0].plot(th, ds["Te_detected"], _STYLE.get(s, "-"), lw=1.2, label=lab)
         axes[1].plot(th, ds["Hs_detected"], _STYLE.get(s, "-"), lw=1.2, label=lab)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import logging
 
-from fowtwin.detection import best_parameters, detection_dataset, table3
+from fowtwin.detection import best_parameters, detection_dataset, scheme_label, table3
 from fowtwin.io import read_dataset, write_dataset, write_table
 
 logger = logging.getLogger(__name__)
@@ -30,7 +30,7 @@ def write_table3(paths, csv_path, md_path, order=("cssc", "fssc", "pssc")):
     pandas.DataFrame
     """
     df = table3([read_dataset(p) for p in paths])
-    rank = {s.upper(): i for i, s in enumerate(order)}
+    rank = {scheme_label(s): i for i, s in enumerate(order)}
     df = df.sort_values(
         ["scheme", "test"],
         key=lambda c: (
