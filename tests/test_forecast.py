@@ -312,7 +312,7 @@ def test_streaming_matches_batch_and_is_causal():
     assert np.array_equal(other.predict(horizon).elevation, streamed.elevation)
 
 
-def record_predictor_outside_fallback_nan_and_errors():
+def test_predictor_outside_fallback_nan_and_errors():
     pred = LinearWavePredictor(1000.0, DEPTH, window_s=300.0, dt=0.5, band=(0.06, 0.2))
     out = pred.predict([0.0, 10.0])
     assert np.isnan(out.elevation).all() and not out.valid.any()
@@ -331,7 +331,7 @@ def record_predictor_outside_fallback_nan_and_errors():
         pred.update([2.0], [0.0])
 
 
-def record_predictor_default_horizon_and_absolute_times_agree():
+def test_predictor_default_horizon_and_absolute_times_agree():
     kw = dict(window_s=300.0, dt=0.5, band=(0.06, 0.2))
     pred = LinearWavePredictor(1000.0, DEPTH, horizon=[0.0, 10.0, 40.0], **kw)
     t = np.arange(0.0, 400.0, 0.5)
