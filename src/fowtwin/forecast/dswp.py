@@ -36,15 +36,17 @@ __all__ = [
     "significant_band",
 ]
 
-#: Default probe distance upstream [m]: the zone reaches τ_max ≥ 109 s in SS1-SS4 at
-#: h = 200 m (SS4's fastest significant group velocity, 18.3 m/s at 0.048 Hz, sets it).
-DEFAULT_DISTANCE_M = 2000.0
+#: Default probe distance upstream [m] (config ``forecast.probe.distance_m``): the zone of
+#: every test reaches τ_max ≥ 120 s, the FSSC's P3 upper bound (Table 2), at h = 200 m
+#: (SS4's fastest significant group velocity, 18.3 m/s at 0.048 Hz, sets it).
+DEFAULT_DISTANCE_M = 2200.0
 
-#: Default probe window [s]: ≥ L / c_g,min of every sea state (SS1's slowest significant
-#: waves, 0.335 Hz at 2.33 m/s, need 858 s), so every zone includes the nowcast τ = 0.
-#: Zones at the defaults (99.5 % band, h = 200 m): SS1 [−41, 194] s, SS2 [−238, 148] s,
-#: SS3 [−295, 128] s, SS4 [−308, 109] s.
-DEFAULT_WINDOW_S = 900.0
+#: Default probe window [s]: L / c_g,min of SS1's slowest significant waves (0.335 Hz at
+#: 2.33 m/s, 944 s) rounded up to 10 s, so every zone includes the nowcast τ = 0 (config
+#: ``forecast.predictor.window_s: null`` computes it per test). Zones at the defaults
+#: (99.5 % band, h = 200 m, test 1's blocks): SS1 [−6, 213] s, SS2 [−222, 164] s,
+#: SS3 [−284, 141] s, SS4 [−299, 121] s.
+DEFAULT_WINDOW_S = 950.0
 
 #: Operators M(τ) kept per predictor (oldest dropped first).
 _CACHE_SIZE = 8
