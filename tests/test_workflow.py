@@ -16,7 +16,8 @@ def config(base_config):
 
 def test_ga_problems_build_detection_and_lookup_specs(config):
     specs = fw.ga_problems(config, engine="surrogate")
-    names = {f"detection_{s}_{t}" for s in ("cssc", "fssc") for t in config["tests"]}
+    schemes = ("cssc", "fssc", "fssc_dswp")
+    names = {f"detection_{s}_{t}" for s in schemes for t in config["tests"]}
     names |= {f"lookup_{ss}" for ss in config["sea_states"]}
     assert set(specs) == names
     assert all(isinstance(s, fw.GAProblemSpec) for s in specs.values())
@@ -34,8 +35,35 @@ def test_ga_problems_build_detection_and_lookup_specs(config):
         det.options["future_max_s"]
         == config["detection"]["schemes"]["fssc"]["genes"]["P3"][1]
     )
+    assert det.evaluator == "fowtwin.detection:ga_evaluator"
+    assert det.options["forecast"] == "designed" and det.options["scheme"] == "fssc"
+    dswp = specs["detection_fssc_dswp_storm"]
+    assert dswp.evaluator == "fowtwin.forecast.fssc:ga_evaluator"
+    assert dswp.inputs == {
+        "train": "results/waves/test_storm.nc",
+        "forecast": "results/forecast/storm.nc",
+    }
+    assert dswp.options["scheme"] == "fssc" and "forecast" not in dswp.options
     with pytest.raises(dataclasses_frozen_error()):
         lk.mode = "scatter"
+
+
+def test_future_window_fixes_p3_of_every_fssc_scheme(config):
+    config["detection"]["future_window_s"] = 75.0
+    specs = fw.ga_problems(config, engine="surrogate")
+    for scheme in ("fssc", "fssc_dswp"):
+        spec = specs[f"detection_{scheme}_gradual"]
+        assert spec.options["gene_names"] == ["P1", "P2", "P4"]
+        assert spec.options["fixed_genes"] == {"P3": 75.0}
+        assert spec.options["future_max_s"] == 75.0
+    cssc = specs["detection_cssc_gradual"]
+    assert cssc.options["fixed_genes"] == {} and cssc.options["future_max_s"] == 0.0
+    assert fw.scheme_specs(config)["fssc_dswp"] == {
+        "detector": "fssc",
+        "forecast": "dswp",
+        "fixed": {"P3": 75.0},
+    }
+    assert fw.dswp_tests(config) == list(config["tests"])
 
 
 def dataclasses_frozen_error():
@@ -71,7 +99,7 @@ def test_engine_inputs_table():
 def test_wildcard_constraints_come_from_the_config_lists(config):
     wc = fw.wildcard_constraints(config, ["lookup_SS1", "detection_cssc_storm"])
     assert wc["controller"] == "|".join(config["schedule"]["controllers"])
-    assert wc["scheme"] == "cssc|fssc|pssc"
+    assert wc["scheme"] == "cssc|fssc|fssc_dswp|pssc"
     assert wc["problem"] == "detection_cssc_storm|lookup_SS1"
     assert fw.wildcard_constraints(config)["problem"] == "(?!)"
 
