@@ -108,7 +108,8 @@ def designed_forecast(waves, instants):
     return waves
 
 
-#: Forecast models by name (config ``detection.forecast``).
+#: Forecast models by name (config ``detection.schemes.<name>.forecast``; ``dswp`` is the
+#: callable :class:`fowtwin.forecast.fssc.DswpForecast`, built from a forecast record).
 FORECASTS: Mapping[str, Callable] = {"designed": designed_forecast}
 
 
