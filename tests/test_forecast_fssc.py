@@ -300,3 +300,37 @@ def test_measured_probe_record_is_read_and_checked(tmp_path):
     xr.Dataset({"eta": ("time", np.sin(t))}, coords={"time": t}).to_netcdf(other)
     with pytest.raises(DatasetError, match="probe_elevation"):
         read_probe_record(other, dt=0.5, start=0.0, end=100.0)
+
+
+# --- value of the forecast --------------------------------------------------------------------
+
+
+def test_forecast_value_table_averages_table7_and_the_gain_kept():
+    from fowtwin.forecast.value import forecast_value_table
+
+    comps = ["cssc/fixed", "fssc/cssc", "fssc_dswp/cssc"]
+    d, p3 = [1000.0, 2200.0], [40.0, 120.0]
+    data = np.ones((2, 2, 3, 2, 2))
+    data[:, :, 1] = 0.9  # perfect: 10 % better than CSSC everywhere
+    data[0, :, 2] = 0.98  # real at 1000 m keeps 20 % of it, at 2200 m 80 %
+    data[1, :, 2] = [[0.9, 0.94], [0.92, 0.92]]  # mean 0.92
+    sweep = xr.Dataset(
+        {
+            "weighted_ratio": (
+                ("distance_m", "P3", "comparison", "dof", "sea_state"),
+                data,
+            )
+        },
+        coords={"distance_m": d, "P3": p3, "comparison": comps},
+    )
+    t = forecast_value_table(sweep)
+    assert len(t) == 8 and set(t["forecast"]) == {"designed", "dswp"}
+    real = t[t["forecast"] == "dswp"].set_index(["distance_m", "P3"])
+    np.testing.assert_allclose(real.loc[(1000.0, 40.0), "ratio"], 0.98)
+    np.testing.assert_allclose(real.loc[(1000.0, 40.0), "gain_kept"], 0.2)
+    np.testing.assert_allclose(real.loc[(2200.0, 120.0), "gain_kept"], 0.8)
+    assert t[t["forecast"] == "designed"]["gain_kept"].isna().all()
+    from fowtwin.plots.forecast import fig_forecast_value
+
+    fig = fig_forecast_value(t)
+    assert len(fig.axes) == 2 and len(fig.axes[0].lines) >= 3
