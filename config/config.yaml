@@ -187,12 +187,12 @@ sweeps:
       file: runs/fssc_gradual.nc
       variables: [PtfmPitch, PtfmHeave]
       statistic: std         # per-point summary in the figure: std | mean | max | min | rms
-  forecast_value:            # what the forecast is worth: FSSC/CSSC vs P3 and probe distance
+  forecast_value:            # what the forecast is worth: FSSC/CSSC vs P3 and probe distance (6 points)
     active: false            # opt-in: snakemake forecast_value --configfile config/forecast_value.yaml
     combine: grid
     parameters:
       distance_m: {key: forecast.probe.distance_m, values: [1000.0, 2200.0, 3300.0], units: m}
-      P3: {key: detection.future_window_s, values: [40.0, 80.0, 120.0], units: s}
+      P3: {key: detection.future_window_s, values: [40.0, 120.0], units: s}
     aggregate:               # Table 7 cells of every comparison of test 1
       file: postpro/responses_gradual.nc
       variables: [weighted_ratio]

@@ -72,8 +72,9 @@ def detection_problem(config: Mapping, scheme: str, test: str):
         "detection.ga",
         "detection.update_interval_s",
         "detection.min_waves",
-        "detection.future_window_s",
     ]
+    if run["detector"] == "fssc":  # only the fssc schemes read the fixed P3
+        keys.append("detection.future_window_s")
     inputs = {"train": f"results/waves/test_{test}.nc"}
     options = {
         "scheme": run["detector"],
