@@ -11,7 +11,7 @@ import yaml
 from fowtwin import io, lookup, schedule, tmd
 from fowtwin.detection import DetectionObjective, detect, evaluation_instants
 from fowtwin.errors import DatasetError
-from fowtwin.forecast import probe_test_train
+from fowtwin.forecast import group_velocity, probe_test_train
 from fowtwin.forecast.fssc import (
     DswpForecast,
     block_bands,
@@ -334,3 +334,21 @@ def test_forecast_value_table_averages_table7_and_the_gain_kept():
 
     fig = fig_forecast_value(t)
     assert len(fig.axes) == 2 and len(fig.axes[0].lines) >= 3
+
+
+def test_automatic_window_is_the_shortest_with_a_nowcast():
+    bands = block_bands(SEA_STATES, SEQ, seed=SEED, **SYNTH)
+    pred = record_predictor(
+        bands,
+        SEA_STATES,
+        distance_m=L,
+        depth_m=DEPTH,
+        dt=DT,
+        predictor={**PREDICTOR, "window_s": None},
+        horizon=[DT],
+    )
+    # T = L / c_g,min rounded up to 10 s: the zone starts at (or just before) the nowcast
+    assert -10.0 - DT <= pred.zone[0] <= 0.0
+    assert pred.zone[1] == pytest.approx(
+        L / float(group_velocity(min(b[0] for b in bands.values()), DEPTH))
+    )
