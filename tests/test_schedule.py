@@ -147,6 +147,10 @@ def test_detector_schedule_rejects_bad_periods(table):
             mass=MASS,
             detection=det,
         )
+    with pytest.raises(ValueError, match="unknown controller"):
+        schedule.controller_schedule(
+            "MPC-1", table, calibration=tmd.ideal_calibration(MASS), mass=MASS
+        )
     with pytest.raises(ValueError, match="needs the detector output"):
         schedule.controller_schedule(
             "fssc_dswp", table, calibration=tmd.ideal_calibration(MASS), mass=MASS

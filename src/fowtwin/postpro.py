@@ -39,12 +39,15 @@ __all__ = [
     "bin_ratio",
     "comparisons",
     "block_spans",
+    "comparisons",
     "energy_weighted_mean",
     "height_period_fit",
     "moving_average",
     "response_operator",
     "split_by_block",
     "wave_steepness",
+    "weighted_ratio",
+    "weighted_tables",
 ]
 
 
@@ -257,16 +260,14 @@ DOFS = ("PtfmHeave", "PtfmPitch", "TwrBsMyt")
 #: Baselines every other controller is compared with ("v. locked", "v. passive").
 BASELINES = ("locked", "passive")
 
-#: The reference study's own comparison (its Table 7 and fig. 18), when both are run.
-PAPER_COMPARISON = ("fssc/cssc", "fssc", "cssc")
-
 
 def comparisons(controllers):
     """Controller comparisons of figs 16, 18 and Table 7: (name, numerator, denominator).
 
     Every controller against each baseline of :data:`BASELINES` that is run (``passive``
-    also against ``locked``), then the study's FSSC/CSSC; generic over the controllers, so
-    a new detection scheme gets its rows.
+    also against ``locked``), then every forecasting controller (neither a baseline nor
+    ``cssc``/``pssc``) against ``cssc`` (the study's ``fssc/cssc``, ``fssc_dswp/cssc``,
+    ...); generic over the controllers, so a new detection scheme gets its rows.
 
     Parameters
     ----------
@@ -286,9 +287,12 @@ def comparisons(controllers):
             for c in controllers
             if c not in (base, *BASELINES[: BASELINES.index(base)])
         ]
-    _, a, b = PAPER_COMPARISON
-    if a in controllers and b in controllers:
-        out.append(PAPER_COMPARISON)
+    if "cssc" in controllers:
+        out += [
+            (f"{c}/cssc", c, "cssc")
+            for c in controllers
+            if c not in (*BASELINES, "cssc", "pssc")
+        ]
     return out
 
 
@@ -498,6 +502,64 @@ def weighted_table(responses, *, comparisons=None):
         df.insert(0, "comparison", comp)
         frames.append(df)
     return pd.concat(frames, ignore_index=True)
+
+
+def weighted_ratio(responses):
+    """Energy-weighted bin ratio of every comparison per DOF and sea state (Table 7 cells).
+
+    Parameters
+    ----------
+    responses : xarray.Dataset
+        From :func:`response_dataset`.
+
+    Returns
+    -------
+    xarray.DataArray
+        ``weighted_ratio`` on (``comparison``, ``dof``, ``sea_state``). [-]
+    """
+    ratio = responses["bin_ratio"].transpose("comparison", "dof", "sea_state", "bin")
+    values = energy_weighted_mean(ratio.values, responses["bin_period"].values, axis=-1)
+    return xr.DataArray(
+        values,
+        dims=("comparison", "dof", "sea_state"),
+        coords={d: ratio[d].values for d in ("comparison", "dof", "sea_state")},
+        name="weighted_ratio",
+    )
+
+
+def weighted_tables(responses):
+    """Table 7 of every comparison: :func:`weighted_table` rows stacked, FSSC/CSSC first.
+
+    Parameters
+    ----------
+    responses : xarray.Dataset
+        From :func:`response_dataset`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Column ``comparison`` then the :func:`weighted_table` columns; the comparisons
+        against ``cssc`` (the study's Table 7: ``fssc/cssc``, then e.g. ``fssc_dswp/cssc``)
+        come before those against ``fixed``.
+    """
+    import pandas as pd
+
+    names = [str(c) for c in responses["comparison"].values]
+    names = sorted(names, key=lambda n: (not n.endswith("/cssc"), names.index(n)))
+    return pd.concat(
+        [
+            weighted_table(responses, comparison=n).assign(comparison=n)[
+                [
+                    "comparison",
+                    "DOF",
+                    *responses["sea_state"].values.tolist(),
+                    "Average",
+                ]
+            ]
+            for n in names
+        ],
+        ignore_index=True,
+    )
 
 
 def steepness_dataset(test, *, window=50):

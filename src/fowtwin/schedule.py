@@ -8,8 +8,8 @@ Every controller holds K and C piecewise constant between updates:
 * ``passive`` (a :data:`BASELINES` controller): one K and C for the whole test, the design
   tuning of one sea-state block (``schedule.passive_sea_state``): K commanded for the block's
   T_e through the calibration and C = 2ζ√(K m) with the block's lookup ζ.
-* every other controller is a detector (``pssc``, ``cssc``, ``fssc``, or any detection scheme
-  that writes ``Te_detected``): at each detector update the target TMD frequency is the
+* every other controller is a detection scheme (``pssc``, ``cssc``, ``fssc``, ``fssc_dswp``,
+  ... of ``detection.schemes``): at each detector update the target TMD frequency is the
   detected wave frequency f_e = 1/T_e; K follows from it (eq. 8 through the calibration),
   the damping ratio ζ is read off the lookup table at T_e (interpolated between sea-state
   blocks) and C = 2ζ√(K m) (eq. 9) with the commanded K.
@@ -25,6 +25,8 @@ only reads the calibration file (:func:`read_calibration`) and builds the schedu
 """
 
 from __future__ import annotations
+
+import re
 
 import numpy as np
 
@@ -89,6 +91,13 @@ def controller_schedule(
         For a missing input, a passive sea state not in the lookup, or a non-finite detected
         period.
     """
+    if not isinstance(controller, str) or not re.fullmatch(
+        r"[a-z][a-z0-9_]*", controller
+    ):
+        raise ValueError(
+            f"unknown controller {controller!r}: 'locked', 'passive' or a detection "
+            "scheme name (lower-case letters, digits, _)"
+        )
     if controller == "locked":
         sched = locked_schedule()
         te = np.array([np.nan])

@@ -62,7 +62,12 @@ from fowtwin.detection.detectors import (
     objective,
     polynomial_weight,
 )
-from fowtwin.detection.outputs import best_parameters, detection_dataset, table3
+from fowtwin.detection.outputs import (
+    best_parameters,
+    detection_dataset,
+    scheme_label,
+    table3,
+)
 
 __all__ = [
     "FORECASTS",
@@ -78,5 +83,6 @@ __all__ = [
     "objective",
     "polynomial_weight",
     "best_parameters",
+    "scheme_label",
     "table3",
 ]

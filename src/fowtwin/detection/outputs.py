@@ -46,8 +46,9 @@ def detection_dataset(
     scheme : {"pssc", "cssc", "fssc"}
     update_interval_s : float
         Δu. [s]
-    forecast : str
-        Name in :data:`FORECASTS`.
+    forecast : str or callable
+        Name in :data:`FORECASTS`, or a forecast callable with a ``name`` (e.g.
+        :class:`fowtwin.forecast.DswpForecast`).
     min_waves : int
     test : str, optional
         Test name (attribute).
@@ -81,7 +82,9 @@ def detection_dataset(
         objective(ds["Hs_detected"], ds["Te_detected"], hs_t, tp_t),
     )
     ds.attrs.update(
-        scheme=scheme, forecast=forecast, update_interval_s=float(update_interval_s)
+        scheme=scheme,
+        forecast=getattr(forecast, "name", forecast),
+        update_interval_s=float(update_interval_s),
     )
     if test is not None:
         ds.attrs["test"] = str(test)
@@ -95,7 +98,7 @@ def detection_dataset(
     return ds
 
 
-def best_parameters(best, scheme):
+def best_parameters(best, scheme, fixed=None):
     """P1..P4 of a GA result (``ga/{problem}/best.nc``) for a scheme.
 
     Parameters
@@ -105,6 +108,8 @@ def best_parameters(best, scheme):
     scheme : {"pssc", "cssc", "fssc"}
         The scheme to evaluate; its parameters must be genes of the result (PSSC takes the
         P1 of a CSSC result).
+    fixed : Mapping, optional
+        Parameters held fixed in the GA (not genes of the result).
 
     Returns
     -------
@@ -117,12 +122,19 @@ def best_parameters(best, scheme):
             strict=True,
         )
     )
+    genes.update(dict(fixed or {}))
     missing = [k for k in SCHEMES[_check_scheme(scheme)] if k not in genes]
     if missing:
         raise ValueError(
             f"GA result has genes {list(genes)}; {scheme} needs {missing} too"
         )
     return {k: genes[k] for k in SCHEMES[scheme]}
+
+
+def scheme_label(name):
+    """Row label of a detection scheme: ``cssc`` -> ``CSSC``, ``fssc_dswp`` -> ``FSSC-dswp``. (str)"""
+    head, _, tail = str(name).partition("_")
+    return head.upper() + (f"-{tail}" if tail else "")
 
 
 def table3(datasets):
@@ -136,13 +148,14 @@ def table3(datasets):
     Returns
     -------
     pandas.DataFrame
-        Columns ``scheme, test, P1, P2, P3, P4, Obj`` (NaN = not a parameter of the scheme).
+        Columns ``scheme, test, P1, P2, P3, P4, Obj`` (NaN = not a parameter of the scheme);
+        ``scheme`` is :func:`scheme_label` of the dataset's scheme (``FSSC-dswp``).
     """
     rows = []
     for ds in datasets:
         rows.append(
             {
-                "scheme": ds.attrs["scheme"].upper(),
+                "scheme": scheme_label(ds.attrs["scheme"]),
                 "test": ds.attrs.get("test", ""),
                 **{k: float(ds[k]) for k in SCHEMES["fssc"]},
                 "Obj": float(ds["detection_objective"]),
