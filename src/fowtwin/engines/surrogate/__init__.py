@@ -252,13 +252,19 @@ def _second_order_spectrum(m, rec, band, q, u):
     (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order`) of the periodic response
     q, u (P, nb, 3) (one period of the record on the output grid)."""
 
-    def series(x):
-        full = np.zeros((x.shape[0], rec.n_f // 2 + 1, x.shape[2]), complex)
-        full[:, band.index] = x
-        return np.fft.irfft(full, n=rec.n_f, axis=1) * (rec.n_f / rec.n)
+    # the signals are band-limited: sample one period just finely enough for the products
+    # (up to twice the band's top frequency), not on the output grid
+    n_c = min(rec.n_f, 2 * (2 * int(band.index.max()) + 2))
+    n_c += n_c % 2
+    step = rec.n_f * rec.dt / n_c
 
-    loads = tmd_second_order(m, series(q), series(u), rec.dt)
-    return np.fft.rfft(loads, axis=1)[:, band.index] * (rec.n / rec.n_f)
+    def series(x):
+        full = np.zeros((x.shape[0], n_c // 2 + 1, x.shape[2]), complex)
+        full[:, band.index] = x
+        return np.fft.irfft(full, n=n_c, axis=1) * (n_c / rec.n)
+
+    loads = tmd_second_order(m, series(q), series(u), step)
+    return np.fft.rfft(loads, axis=1)[:, band.index] * (rec.n / n_c)
 
 
 def simulate_constant(
