@@ -169,6 +169,7 @@ def test_causality_probe_after_t_changes_nothing_at_or_before_t(case):
         [8.0, 10.5, 11.5, 13.0],
         [0.05, 0.3, 0.8, 0.5],
         mass=MASS,
+        calibration=tmd.ideal_calibration(MASS),
     )
     out = []
     for f in (fc, fc2):
@@ -179,7 +180,7 @@ def test_causality_probe_after_t_changes_nothing_at_or_before_t(case):
             calibration=tmd.ideal_calibration(MASS),
             mass=MASS,
             detection=det,
-            fixed_sea_state="SS2",
+            passive_sea_state="SS2",
         )
         out.append((det, sched))
     (d1, s1), (d2, s2) = out
@@ -214,11 +215,11 @@ def test_fixed_p3_equals_the_p3_gene(case):
 
 
 def test_comparisons_are_generic_over_schemes():
-    names = [n for n, _, _ in comparisons(["fixed", "cssc", "fssc", "fssc_dswp"])]
+    names = [n for n, _, _ in comparisons(["locked", "cssc", "fssc", "fssc_dswp"])]
     assert names == [
-        "cssc/fixed",
-        "fssc/fixed",
-        "fssc_dswp/fixed",
+        "cssc/locked",
+        "fssc/locked",
+        "fssc_dswp/locked",
         "fssc/cssc",
         "fssc_dswp/cssc",
     ]

@@ -169,6 +169,7 @@ def test_response_dataset_ratios_and_table(test_ds):
         "fssc/passive",
         "fssc_dswp/passive",
         "fssc/cssc",
+        "fssc_dswp/cssc",
     ]
     for comp, expected in (
         ("passive/locked", 1.21),
@@ -176,6 +177,7 @@ def test_response_dataset_ratios_and_table(test_ds):
         ("fssc/locked", 0.81),
         ("fssc_dswp/passive", 0.64 / 1.21),
         ("fssc/cssc", 0.81 / 1.44),
+        ("fssc_dswp/cssc", 0.64 / 1.44),
     ):
         vals = ratio.sel(comparison=comp).values
         finite = vals[np.isfinite(vals)]

@@ -258,12 +258,17 @@ def _second_order_spectrum(m, rec, band, q, u):
     n_c += n_c % 2
     step = rec.n_f * rec.dt / n_c
 
+    iw = 1j * band.w[None, :, None]
+
     def series(x):
         full = np.zeros((x.shape[0], n_c // 2 + 1, x.shape[2]), complex)
         full[:, band.index] = x
         return np.fft.irfft(full, n=n_c, axis=1) * (n_c / rec.n)
 
-    loads = tmd_second_order(m, series(q), series(u), step)
+    # derivatives exactly, in the frequency domain (the coarse grid is no place for
+    # finite differences)
+    rates = tuple(series(x) for x in (iw * q, iw**2 * q, iw * u, iw**2 * u))
+    loads = tmd_second_order(m, series(q), series(u), step, rates=rates)
     return np.fft.rfft(loads, axis=1)[:, band.index] * (rec.n / n_c)
 
 

@@ -186,7 +186,7 @@ def _spectrum_cached(m, eta, dt_e, dt, second_order):
     return m.lru("forces", _record_key(eta, dt_e, dt, second_order), None, size=6)[1]
 
 
-def tmd_second_order(m, q, u, dt):
+def tmd_second_order(m, q, u, dt, *, rates=None):
     """Second-order hull loads of the TMD masses moving along their strokes.
 
     A TMD mass rides ``u_i`` above its column point (x_i, z_t): its horizontal inertia and
@@ -212,7 +212,10 @@ def tmd_second_order(m, q, u, dt):
     u : numpy.ndarray, shape (..., n, 3)
         TMD strokes [m].
     dt : float
-        Sample step [s].
+        Sample step [s] (derivatives by central differences unless ``rates`` is given).
+    rates : tuple of arrays, optional
+        ``(q', q'', u', u'')`` shaped as ``q`` and ``u`` (exact derivatives, e.g. from the
+        frequency domain). [SI s-1, SI s-2]
 
     Returns
     -------
@@ -221,26 +224,22 @@ def tmd_second_order(m, q, u, dt):
     """
     q = np.asarray(q, float)
     u = np.asarray(u, float)
+    if rates is None:
+        rates = tuple(
+            np.gradient(x, dt, axis=-2) for x in (q, None, u, None) if x is not None
+        )
+        q_d, u_d = rates
+        rates = (q_d, np.gradient(q_d, dt, axis=-2), u_d, np.gradient(u_d, dt, axis=-2))
+    q_d, q_dd, u_d, u_dd = rates
     theta = q[..., 2] + m.equilibrium[2]
-    d = lambda x: np.gradient(x, dt, axis=-1)  # noqa: E731
-    th_d, x_dd = d(q[..., 2]), d(d(q[..., 0]))
-    th_dd = d(th_d)
+    th_d, th_dd, x_dd = q_d[..., 2], q_dd[..., 2], q_dd[..., 0]
     mt, zt = m.m_tmd, m.z_tmd
-    u_d = d(np.moveaxis(u, -1, -2))  # (..., 3, n)
-    u_dd = d(u_d)
-    ut = np.moveaxis(u, -1, -2)
     out = np.zeros(q.shape)
     out[..., 0] = -np.einsum(
-        "i,...in->...n",
+        "i,...ni->...n",
         mt,
-        u_dd * theta[..., None, :]
-        + 2 * u_d * th_d[..., None, :]
-        + ut * th_dd[..., None, :],
+        u_dd * theta[..., None] + 2 * u_d * th_d[..., None] + u * th_dd[..., None],
     )
-    acc = (
-        m.g * theta[..., None, :]
-        - x_dd[..., None, :]
-        - zt[:, None] * th_dd[..., None, :]
-    )
-    out[..., 2] = np.einsum("i,...in->...n", mt, ut * acc)
+    acc = m.g * theta[..., None] - x_dd[..., None] - zt * th_dd[..., None]
+    out[..., 2] = np.einsum("i,...ni->...n", mt, u * acc)
     return out
