@@ -540,26 +540,11 @@ def weighted_tables(responses):
     pandas.DataFrame
         Column ``comparison`` then the :func:`weighted_table` columns; the comparisons
         against ``cssc`` (the study's Table 7: ``fssc/cssc``, then e.g. ``fssc_dswp/cssc``)
-        come before those against ``fixed``.
+        come before those against ``locked`` and ``passive``.
     """
-    import pandas as pd
-
     names = [str(c) for c in responses["comparison"].values]
     names = sorted(names, key=lambda n: (not n.endswith("/cssc"), names.index(n)))
-    return pd.concat(
-        [
-            weighted_table(responses, comparison=n).assign(comparison=n)[
-                [
-                    "comparison",
-                    "DOF",
-                    *responses["sea_state"].values.tolist(),
-                    "Average",
-                ]
-            ]
-            for n in names
-        ],
-        ignore_index=True,
-    )
+    return weighted_table(responses, comparisons=names)
 
 
 def steepness_dataset(test, *, window=50):
