@@ -60,7 +60,9 @@ def table(config, references):
         "surrogate", model=built_model(), tmd_mass=config["tmd"]["mass"]
     )
     v = config["validation"]
-    pairs = {k: (ref, surrogate_run(ref, engine)) for k, ref in references.items()}
+    pairs = {
+        k: (ref, surrogate_run(ref, engine.model)) for k, ref in references.items()
+    }
     return validation_table(
         pairs,
         lead_in_s=v["lead_in_s"],
