@@ -72,7 +72,13 @@ from fowtwin.engines.surrogate.forces import (
     tmd_second_order,
     wave_forces,
 )
-from fowtwin.engines.surrogate.frequency import _solve_fd, band_drag, rao, record_band
+from fowtwin.engines.surrogate.frequency import (
+    _hull_impedance,
+    _solve3,
+    band_drag,
+    rao,
+    record_band,
+)
 from fowtwin.engines.surrogate.modal import (
     Intervals,
     Systems,
@@ -232,16 +238,15 @@ def _constant_periodic(m, rec, band, k, c, b_eq, rows, locked, so=True):
     y = np.empty((len(rows), p, rec.n_steps))
     for i in range(0, p, _CHUNK):
         sl = slice(i, i + _CHUNK)
-        q, u = _solve_fd(m, band.w, band.spec, k[sl], c[sl], b_eq[sl], locked)
-        if so and not locked:
-            q2, u2 = _solve_fd(
-                m,
-                band.w,
-                _second_order_spectrum(m, rec, band, q, u),
-                k[sl],
-                c[sl],
-                b_eq[sl],
-            )
+        z, r = _hull_impedance(m, band.w, k[sl], c[sl], b_eq[sl], locked)
+
+        def solve(spec, z=z, r=r):
+            q = _solve3(z, np.broadcast_to(spec, z.shape[:2] + (3,)))
+            return q, r * (q[..., 1, None] - q[..., 2, None] * m.x_tmd)
+
+        q, u = solve(band.spec)
+        if so and not locked:  # the same impedances for the second-order loads
+            q2, u2 = solve(_second_order_spectrum(m, rec, band, q, u))
             q, u = q + q2, u + u2
         fd_rows(m, y[:, sl], rows, q, u, band, rec)
     return np.moveaxis(y, 0, -1)
