@@ -22,7 +22,8 @@ def _reordered_copy(tmp_path, order):
     """A copy of the repository's Snakefile with the stage files included in ``order``."""
     root = tmp_path / "repo"
     root.mkdir(parents=True)
-    for name in ("config", "workflow", "scripts"):
+    for name in ("config", "workflow", "scripts", "tests"):  # tests/data: the committed
+        # OpenFAST references of the validation stage
         (root / name).symlink_to(REPO / name)
     text = (REPO / "Snakefile").read_text(encoding="utf-8")
     block = "\n".join(f'include: "workflow/rules/{s}.smk"' for s in order)
