@@ -18,6 +18,8 @@ tests:
     block_s: [400, 300]
     ramp_s: 30
     seed: 12
+validation:                  # its cases differ from the committed references' (tiny waves)
+  reference: none
 detection:                   # tiny GAs: 8 individuals, 3 generations, checkpoints 0, 2, 3
   schemes:
     cssc: {generations: 3, genes: {P1: [100, 3600], P2: [0, 1]}}

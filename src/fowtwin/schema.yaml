@@ -878,12 +878,13 @@ properties:
       reference cases, where their OpenFAST runs come from, and the comparison bands
     properties:
       reference:
-        enum: [committed, openfast]
+        enum: [committed, openfast, none]
         default: committed
         description: >
           committed = the compact OpenFAST runs under tests/data/validation (nothing needs
           OpenFAST; each is checked to be the configured case); openfast = run them on the
-          user's OpenFAST (engine.openfast settings)
+          user's OpenFAST (engine.openfast settings); none = no validation in rule all (for
+          configs whose cases have no references, e.g. the tiny CI config)
       seed:
         type: integer
         minimum: 0

@@ -109,4 +109,6 @@ rule validation_compare:
 
 rule validation:
     input:
-        rules.validation_compare.output,
+        rules.validation_compare.output
+        if config["validation"]["reference"] != "none"
+        else [],

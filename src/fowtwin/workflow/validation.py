@@ -55,6 +55,8 @@ def validation_references(config: Mapping, basedir):
     """Paths of the compact references the comparison reads, in case order: made by the
     workflow (``validation.reference: openfast``) or committed. (list of str)"""
     names = validation_case_names(config)
+    if config["validation"]["reference"] == "none":
+        return []
     if config["validation"]["reference"] == "openfast":
         return [f"results/validation/reference/{c}.nc" for c in names]
     return [committed_reference(basedir, c) for c in names]
