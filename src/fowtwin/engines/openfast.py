@@ -299,9 +299,7 @@ def simulate(case, settings):
             fidelity=case.fidelity,
             case_id=case_id,
             case_name=case.name,
-            openfast_wall_s=round(result.wall_s, 3),
-            openfast_cpu_s=round(result.cpu_s, 3),
-        )
+        )  # run times go to the stamp only: results stay bit-identical across runs
         write_dataset(ds, case_dir / _RESULT)
         stamp.update(
             wall_s=round(result.wall_s, 3),

@@ -141,7 +141,7 @@ def validation_case(name, validation, sea_states, synthesis, *, tmd_mass):
     return Case(eta, constant_schedule([k] * 3, [c] * 3), fidelity, dt, name=name)
 
 
-def compact_reference(run, case, *, step=2, start_s=0.0):
+def compact_reference(run, case, *, step=2, start_s=0.0, cpu_s=None):
     """A compact copy of a reference run for ``tests/data``: float32, the compared channels
     every ``step``-th sample from ``start_s`` on, with the case's elevation (full rate, from
     0) and schedule.
@@ -155,6 +155,8 @@ def compact_reference(run, case, *, step=2, start_s=0.0):
         Decimation of the output channels (their content is below 0.5 Hz). [-]
     start_s : float
         First time kept of the channels (the lead-in is not analysed). [s]
+    cpu_s : float, optional
+        CPU time of the OpenFAST run (its case folder's stamp). [s]
 
     Returns
     -------
@@ -181,14 +183,16 @@ def compact_reference(run, case, *, step=2, start_s=0.0):
     out.attrs = {k: run.attrs[k] for k in keep_attrs if k in run.attrs}
     out.attrs.update(
         case_id=case.case_id,
-        openfast_cpu_s=float(run.attrs.get("openfast_cpu_s", np.nan)),
+        openfast_cpu_s=float(
+            cpu_s if cpu_s is not None else run.attrs.get("openfast_cpu_s", np.nan)
+        ),
         # the settings of the run (its provenance: engine.openfast, deck, TMD mass)
         openfast_config_yaml=str(run.attrs.get("config_yaml", "")),
     )
     return out
 
 
-def reference_for_case(ds, case, *, source, start_s=0.0):
+def reference_for_case(ds, case, *, source, start_s=0.0, cpu_s=None):
     """The compact reference of ``case`` from a run or a committed copy (``ds``).
 
     Parameters
@@ -198,8 +202,9 @@ def reference_for_case(ds, case, *, source, start_s=0.0):
     case : fowtwin.engines.Case
     source : str
         Where ``ds`` came from (named in errors).
-    start_s : float
-        First time kept when compacting a run (:func:`compact_reference`). [s]
+    start_s, cpu_s : float
+        First time kept and the run's CPU time when compacting a run
+        (:func:`compact_reference`). [s]
 
     Returns
     -------
@@ -225,4 +230,4 @@ def reference_for_case(ds, case, *, source, start_s=0.0):
         )
     if "Wave1Elev_input" in ds:
         return ds
-    return compact_reference(ds, case, start_s=start_s)
+    return compact_reference(ds, case, start_s=start_s, cpu_s=cpu_s)

@@ -9,6 +9,7 @@ __all__ = [
     "COMMITTED_DIR",
     "VALIDATION_WORK_DIR",
     "committed_reference",
+    "run_cpu_seconds",
     "run_validation_compare",
     "validation_case_names",
     "validation_openfast_settings",
@@ -49,6 +50,15 @@ def validation_openfast_settings(config: Mapping):
 def committed_reference(basedir, vcase):
     """Path of the committed compact reference of ``vcase`` in the repository. (str)"""
     return str(Path(basedir) / COMMITTED_DIR / f"{vcase}.nc")
+
+
+def run_cpu_seconds(case_id):
+    """CPU time of a finished validation OpenFAST run, from its case folder's stamp [s]
+    (NaN if the stamp has none)."""
+    import json
+
+    stamp = Path(VALIDATION_WORK_DIR) / case_id / "fowtwin_done.json"
+    return float(json.loads(stamp.read_text(encoding="utf-8")).get("cpu_s", "nan"))
 
 
 def validation_references(config: Mapping, basedir):
