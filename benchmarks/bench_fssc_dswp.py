@@ -54,7 +54,9 @@ def main():
     spec, ss, syn = cfg["tests"][args.test], cfg["sea_states"], synthesis(cfg)
     fc_cfg = forecast_settings(cfg)
     det = cfg["detection"]
-    print(f"test {args.test}, probe L = {fc_cfg['probe']['distance_m']} m, h = {DEPTH} m")
+    print(
+        f"test {args.test}, probe L = {fc_cfg['probe']['distance_m']} m, h = {DEPTH} m"
+    )
     kw = dict(ramp_s=spec["ramp_s"], seed=spec["seed"])
     train = _timed(
         "hull test train (not part of the added cost)",
