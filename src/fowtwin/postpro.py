@@ -482,17 +482,11 @@ def weighted_table(responses, *, comparisons=None):
 
     names = list(responses["comparison"].values) if comparisons is None else comparisons
     frames = []
+    cells = weighted_ratio(responses)  # the one home of the energy weighting
     for comp in names:
-        ratio = (
-            responses["bin_ratio"]
-            .sel(comparison=comp)
-            .transpose("dof", "sea_state", "bin")
-        )
-        values = energy_weighted_mean(
-            ratio.values, responses["bin_period"].values, axis=-1
-        )
+        ratio = cells.sel(comparison=comp)
         df = pd.DataFrame(
-            values,
+            ratio.values,
             index=list(ratio["dof"].values),
             columns=list(ratio["sea_state"].values),
         )
