@@ -242,6 +242,75 @@ def test_second_order_force_of_a_bichromatic_wave(model):
         np.testing.assert_allclose(f2[:, d], ref, atol=5e-4 * np.abs(ref).max())
 
 
+def _tmd_loads_by_hand(m, t, amp, w):
+    """The TMDs' second-order loads of u_i = U_i cos(w_u t), theta = theta_0 +
+    P cos(w_p t), x = X cos(w_x t), term by term with exact derivatives (the expanded
+    Lagrangian form, independent of the product form the engine evaluates)."""
+    (u_a, p_a, x_a), (w_u, w_p, w_x) = amp, w
+    c, s_ = np.cos, np.sin
+    u = u_a[None] * c(w_u * t)[:, None]
+    u_d = -w_u * u_a[None] * s_(w_u * t)[:, None]
+    u_dd = -(w_u**2) * u
+    th = m.equilibrium[2] + p_a * c(w_p * t)
+    th_d, th_dd = -w_p * p_a * s_(w_p * t), -(w_p**2) * p_a * c(w_p * t)
+    x_dd = -(w_x**2) * x_a * c(w_x * t)
+    q_surge = -(u_dd * th[:, None] + 2 * u_d * th_d[:, None] + u * th_dd[:, None])
+    acc = m.g * th[:, None] - x_dd[:, None] - m.z_tmd * th_dd[:, None]
+    return q_surge @ m.m_tmd, (u * acc) @ m.m_tmd, (u, th, x_dd, th_dd)
+
+
+def test_tmd_second_order_loads_time_and_frequency_domain(model):
+    """Both evaluations of the TMDs' second-order loads (time domain by central
+    differences, frequency domain on a coarse grid by exact derivatives) against the
+    expanded Lagrangian terms of three sinusoids: the products' sum and difference
+    frequencies land on the right bins with the right amplitudes."""
+    from fowtwin.engines.surrogate import _second_order_spectrum
+    from fowtwin.engines.surrogate.cases import Record
+    from fowtwin.engines.surrogate.forces import tmd_second_order
+    from fowtwin.engines.surrogate.frequency import Band
+
+    n, dt = 4096, 0.5
+    t = np.arange(n) * dt
+    # stroke, pitch, surge on the record's FFT grid; the band ends at bin 62, so the sum
+    # frequencies (89, 118) must be dropped, not aliased onto it
+    bins = np.array([60, 29, 58])
+    w = 2 * np.pi * bins / (n * dt)
+    amp = (np.array([1.5, -0.8, -0.8]), 0.02, 0.7)
+    q_surge, q_pitch, (u, th, _x_dd, _th_dd) = _tmd_loads_by_hand(model, t, amp, w)
+    q = np.stack(
+        [amp[2] * np.cos(w[2] * t), np.zeros(n), th - model.equilibrium[2]], axis=1
+    )
+    top = 62
+    idx = np.arange(top + 1)
+    band = Band(w=2 * np.pi * idx / (n * dt), spec=np.zeros((idx.size, 3)), index=idx)
+    rec = Record(t_e=t, eta=np.zeros(n), dt_e=dt, dt=dt, n_steps=n)
+    spec = _second_order_spectrum(
+        model,
+        rec,
+        band,
+        np.fft.rfft(q, axis=0)[idx][None],
+        np.fft.rfft(u, axis=0)[idx][None],
+    )[0]
+    for d, ref in ((0, q_surge), (2, q_pitch)):
+        ref_spec = np.fft.rfft(ref)[idx]
+        scale = np.abs(ref_spec).max()
+        np.testing.assert_allclose(spec[:, d], ref_spec, atol=1e-9 * scale)
+    np.testing.assert_array_equal(spec[:, 1], 0.0)
+    # the difference-frequency pitch moment (bins 60 - 29 = 31) is really there
+    assert np.abs(spec[31, 2]) > 0.1 * np.abs(spec[:, 2]).max()
+    # time domain, central differences on a fine grid: second-order accurate
+    fine = 0.05
+    tf = np.arange(int(n * dt / fine)) * fine
+    qs_f, qp_f, (u_f, th_f, _, _) = _tmd_loads_by_hand(model, tf, amp, w)
+    q_f = np.stack(
+        [amp[2] * np.cos(w[2] * tf), np.zeros(tf.size), th_f - model.equilibrium[2]],
+        axis=1,
+    )
+    loads = tmd_second_order(model, q_f, u_f, fine)[2:-2]
+    np.testing.assert_allclose(loads[:, 0], qs_f[2:-2], atol=1e-3 * np.abs(qs_f).max())
+    np.testing.assert_allclose(loads[:, 2], qp_f[2:-2], atol=1e-3 * np.abs(qp_f).max())
+
+
 def test_second_order_force_between_qtf_nodes_is_the_bilinear_qtf_sum(model):
     """Difference-frequency force of a multi-component wave off the QTF nodes.
 

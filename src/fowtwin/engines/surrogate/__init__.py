@@ -47,6 +47,7 @@ References
 from __future__ import annotations
 
 import numpy as np
+import scipy.fft
 import xarray as xr
 
 from fowtwin.engines import TMDS, Case, check_settings
@@ -69,10 +70,11 @@ from fowtwin.engines.surrogate.channels import (
 )
 from fowtwin.engines.surrogate.forces import (
     _forces_on_grid,
-    tmd_second_order,
+    tmd_second_order_terms,
     wave_forces,
 )
 from fowtwin.engines.surrogate.frequency import (
+    _adjugate3,
     _hull_impedance,
     _solve3,
     band_drag,
@@ -239,9 +241,10 @@ def _constant_periodic(m, rec, band, k, c, b_eq, rows, locked, so=True):
     for i in range(0, p, _CHUNK):
         sl = slice(i, i + _CHUNK)
         z, r = _hull_impedance(m, band.w, k[sl], c[sl], b_eq[sl], locked)
+        adj = _adjugate3(z)  # shared by the first- and second-order solves
 
-        def solve(spec, z=z, r=r):
-            q = _solve3(z, np.broadcast_to(spec, z.shape[:2] + (3,)))
+        def solve(spec, z=z, r=r, adj=adj):
+            q = _solve3(z, np.broadcast_to(spec, z.shape[:2] + (3,)), adj)
             return q, r * (q[..., 1, None] - q[..., 2, None] * m.x_tmd)
 
         q, u = solve(band.spec)
@@ -254,27 +257,38 @@ def _constant_periodic(m, rec, band, k, c, b_eq, rows, locked, so=True):
 
 def _second_order_spectrum(m, rec, band, q, u):
     """The band spectrum (P, nb, 3) of the TMDs' second-order hull loads
-    (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order`) of the periodic response
-    q, u (P, nb, 3) (one period of the record on the output grid)."""
+    (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order_terms`) of the periodic
+    response q, u (P, nb, 3) (one period of the record on the output grid)."""
 
-    # the signals are band-limited: sample one period just finely enough for the products
-    # (up to twice the band's top frequency), not on the output grid
-    n_c = min(rec.n_f, 2 * (2 * int(band.index.max()) + 2))
-    n_c += n_c % 2
-    step = rec.n_f * rec.dt / n_c
-
-    iw = 1j * band.w[None, :, None]
-
-    def series(x):
-        full = np.zeros((x.shape[0], n_c // 2 + 1, x.shape[2]), complex)
-        full[:, band.index] = x
-        return np.fft.irfft(full, n=n_c, axis=1) * (n_c / rec.n)
-
-    # derivatives exactly, in the frequency domain (the coarse grid is no place for
-    # finite differences)
-    rates = tuple(series(x) for x in (iw * q, iw**2 * q, iw * u, iw**2 * u))
-    loads = tmd_second_order(m, series(q), series(u), step, rates=rates)
-    return np.fft.rfft(loads, axis=1)[:, band.index] * (rec.n / n_c)
+    # the signals are band-limited (bins <= top): sample one period just finely enough that
+    # no product (bins <= 2 top) aliases onto a band bin, n_c > 3 top, not on the output
+    # grid; an FFT-friendly length
+    top = int(band.index.max())
+    n_c = min(rec.n_f, scipy.fft.next_fast_len(3 * top + 1, real=True))
+    w2 = band.w**2
+    # the factors of the products, derivatives exactly in the frequency domain (the coarse
+    # grid is no place for finite differences): theta, x'', theta'', strokes
+    cols = np.zeros((q.shape[0], 3 + u.shape[2], n_c // 2 + 1), complex)
+    at = (slice(None), slice(None), band.index)
+    cols[at] = np.concatenate(
+        [
+            q[:, None, :, 2],
+            -w2 * q[:, None, :, 0],
+            -w2 * q[:, None, :, 2],
+            np.swapaxes(u, 1, 2),
+        ],
+        axis=1,
+    )
+    x = np.fft.irfft(cols, n=n_c, axis=-1) * (n_c / rec.n)
+    x[:, 0] += m.equilibrium[2]  # the total pitch
+    s, q_pitch = tmd_second_order_terms(
+        m, x[:, 0], x[:, 1], x[:, 2], np.swapaxes(x[:, 3:], 1, 2)
+    )
+    spec = np.fft.rfft(np.stack([s, q_pitch], axis=1), axis=-1)[at] * (rec.n / n_c)
+    out = np.zeros(q.shape, complex)
+    out[..., 0] = w2 * spec[:, 0]  # Q_surge = -s''
+    out[..., 2] = spec[:, 1]
+    return out
 
 
 def simulate_constant(

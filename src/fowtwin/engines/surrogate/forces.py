@@ -186,7 +186,7 @@ def _spectrum_cached(m, eta, dt_e, dt, second_order):
     return m.lru("forces", _record_key(eta, dt_e, dt, second_order), None, size=6)[1]
 
 
-def tmd_second_order(m, q, u, dt, *, rates=None):
+def tmd_second_order_terms(m, theta, x_dd, th_dd, u):
     """Second-order hull loads of the TMD masses moving along their strokes.
 
     A TMD mass rides ``u_i`` above its column point (x_i, z_t): its horizontal inertia and
@@ -195,51 +195,68 @@ def tmd_second_order(m, q, u, dt, *, rates=None):
     same terms as ServoDyn's StC, whose pitch moment is ``-F_Z_P(1) u``) the generalised
     forces beyond first order are::
 
-        Q_surge = -sum m_i (u_i'' theta + 2 u_i' theta' + u_i theta'')
+        Q_surge = -sum m_i (u_i'' theta + 2 u_i' theta' + u_i theta'') = -s''
         Q_pitch =  sum m_i u_i (g theta - x'' - z_t theta'')
 
-    with theta the total pitch (the static tilt included). They are products of
-    wave-frequency signals, so they carry difference-frequency (slow) and sum-frequency
-    content: a light damping's large strokes make a slow pitch moment of up to a quarter of
-    the wave drift moment (SS2). The engine evaluates them on its first-order response and
-    adds them to the hull forces of a second pass (a perturbation step).
+    with theta the total pitch (the static tilt included) and ``s = sum m_i u_i theta`` the
+    horizontal mass offset of the TMDs. They are products of wave-frequency signals, so
+    they carry difference-frequency (slow) and sum-frequency content: a light damping's
+    large strokes make a slow pitch moment of up to a quarter of the wave drift moment
+    (SS2). The engine evaluates them on its first-order response and adds them to the hull
+    forces of a second pass (a perturbation step): in the time domain
+    (:func:`tmd_second_order`) and in the frequency domain, where ``Q_surge = w^2 S(w)``.
 
     Parameters
     ----------
     m : SurrogateModel
-    q : numpy.ndarray, shape (..., n, 3)
-        Hull displacement from the equilibrium (surge [m], heave [m], pitch [rad]).
+    theta : numpy.ndarray, shape (..., n)
+        Total pitch [rad].
+    x_dd, th_dd : numpy.ndarray, shape (..., n)
+        Surge acceleration [m s-2] and pitch acceleration [rad s-2].
     u : numpy.ndarray, shape (..., n, 3)
         TMD strokes [m].
-    dt : float
-        Sample step [s] (derivatives by central differences unless ``rates`` is given).
-    rates : tuple of arrays, optional
-        ``(q', q'', u', u'')`` shaped as ``q`` and ``u`` (exact derivatives, e.g. from the
-        frequency domain). [SI s-1, SI s-2]
 
     Returns
     -------
-    numpy.ndarray, shape (..., n, 3)
+    s : numpy.ndarray, shape (..., n)
+        ``sum m_i u_i theta`` [kg m rad] (``Q_surge = -s''``).
+    q_pitch : numpy.ndarray, shape (..., n)
+        Pitch moment [N m].
+    """
+    mu = u @ m.m_tmd
+    s = mu * theta
+    q_pitch = mu * (m.g * theta - x_dd) - (u @ (m.m_tmd * m.z_tmd)) * th_dd
+    return s, q_pitch
+
+
+def tmd_second_order(m, q, u, dt):
+    """The TMDs' second-order hull loads (:func:`tmd_second_order_terms`) of a response on
+    a grid of step ``dt`` [s], derivatives by central differences.
+
+    Parameters
+    ----------
+    m : SurrogateModel
+    q : numpy.ndarray, shape (n, 3)
+        Hull displacement from the equilibrium (surge [m], heave [m], pitch [rad]).
+    u : numpy.ndarray, shape (n, 3)
+        TMD strokes [m].
+    dt : float
+        Sample step [s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
         Surge force [N], heave force (0) [N], pitch moment [N m].
     """
+
+    def dd(x):
+        return np.gradient(np.gradient(x, dt), dt)
+
     q = np.asarray(q, float)
-    u = np.asarray(u, float)
-    if rates is None:
-        rates = tuple(
-            np.gradient(x, dt, axis=-2) for x in (q, None, u, None) if x is not None
-        )
-        q_d, u_d = rates
-        rates = (q_d, np.gradient(q_d, dt, axis=-2), u_d, np.gradient(u_d, dt, axis=-2))
-    q_d, q_dd, u_d, u_dd = rates
-    theta = q[..., 2] + m.equilibrium[2]
-    th_d, th_dd, x_dd = q_d[..., 2], q_dd[..., 2], q_dd[..., 0]
-    mt, zt = m.m_tmd, m.z_tmd
-    out = np.zeros(q.shape)
-    out[..., 0] = -np.einsum(
-        "i,...ni->...n",
-        mt,
-        u_dd * theta[..., None] + 2 * u_d * th_d[..., None] + u * th_dd[..., None],
+    s, q_pitch = tmd_second_order_terms(
+        m, q[:, 2] + m.equilibrium[2], dd(q[:, 0]), dd(q[:, 2]), np.asarray(u, float)
     )
-    acc = m.g * theta[..., None] - x_dd[..., None] - zt * th_dd[..., None]
-    out[..., 2] = np.einsum("i,...ni->...n", mt, u * acc)
+    out = np.zeros(q.shape)
+    out[:, 0] = -dd(s)
+    out[:, 2] = q_pitch
     return out

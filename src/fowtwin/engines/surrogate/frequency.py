@@ -79,18 +79,30 @@ def _hull_impedance(m, w, stiffness, damping, b_drag, locked=False):
     return z, r
 
 
-def _solve3(z, f):
-    """Solve batched 3x3 systems ``z q = f`` by cofactors; z (..., 3, 3), f (..., 3)."""
+def _adjugate3(z):
+    """Adjugate and determinant of batched 3x3 matrices z (..., 3, 3) by cofactors, so that
+    ``z^-1 = adj / det`` (see :func:`_solve3`)."""
     a, b, c = z[..., 0, 0], z[..., 0, 1], z[..., 0, 2]
     d, e, h = z[..., 1, 0], z[..., 1, 1], z[..., 1, 2]
     g, k, i = z[..., 2, 0], z[..., 2, 1], z[..., 2, 2]
-    c00, c01, c02 = e * i - h * k, h * g - d * i, d * k - e * g
-    det = a * c00 + b * c01 + c * c02
+    adj = (
+        (e * i - h * k, c * k - b * i, b * h - c * e),
+        (h * g - d * i, a * i - c * g, c * d - a * h),
+        (d * k - e * g, b * g - a * k, a * e - b * d),
+    )
+    det = a * adj[0][0] + b * adj[1][0] + c * adj[2][0]
+    return adj, det
+
+
+def _solve3(z, f, adjugate=None):
+    """Solve batched 3x3 systems ``z q = f``; z (..., 3, 3), f (..., 3). ``adjugate``: the
+    :func:`_adjugate3` of z, when it solves several right-hand sides."""
+    adj, det = _adjugate3(z) if adjugate is None else adjugate
     f0, f1, f2 = f[..., 0], f[..., 1], f[..., 2]
-    q0 = c00 * f0 + (c * k - b * i) * f1 + (b * h - c * e) * f2
-    q1 = c01 * f0 + (a * i - c * g) * f1 + (c * d - a * h) * f2
-    q2 = c02 * f0 + (b * g - a * k) * f1 + (a * e - b * d) * f2
-    return np.stack([q0, q1, q2], axis=-1) / det[..., None]
+    return (
+        np.stack([r[0] * f0 + r[1] * f1 + r[2] * f2 for r in adj], axis=-1)
+        / det[..., None]
+    )
 
 
 def _solve_fd(m, w, spec, stiffness, damping, b_drag, locked=False):
@@ -129,8 +141,8 @@ def _linearise_drag(
     for it in range(n_iter):
         b_eq = equivalent_damping(m, cov[active])
         q = _solve3(z_base[active] + iw * b_eq[:, None, :, :], f[active])
-        v = 1j * w[None, :, None] * q
-        c_new = 2.0 * np.einsum("pki,pkj->pij", v, v.conj()).real / n**2
+        v = w[None, :, None] * q  # |velocity| spectrum, up to the phase i
+        c_new = 2.0 * np.matmul(np.swapaxes(v, 1, 2), v.conj()).real / n**2
         s_new = np.sqrt(np.diagonal(c_new, axis1=1, axis2=2))
         new_step = s_new - sigma[active]
         grow = np.abs(new_step) > np.abs(step[active])

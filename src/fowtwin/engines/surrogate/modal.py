@@ -312,13 +312,16 @@ class Systems:
 
 def _prepare(m, iv, used, sy):
     """Cache keys of the systems (K, C, B_eq) of ``iv`` and propagators for the used ones
-    missing from ``sy.cache``, decomposed together (one batched eigen-solve)."""
+    missing from ``sy.cache``. Their eigen-decompositions are cached too (shared by the
+    Systems of other output rows on the same cache), the missing ones decomposed together
+    (one batched eigen-solve)."""
     k_s, c_s = iv.stiffness, iv.damping
     b_all = np.broadcast_to(iv.drag, (len(k_s), 3, 3))
-    keys = [
-        (tuple(kk), tuple(cc), bb.tobytes(), tuple(sy.rows), sy.dt)
+    systems = [
+        (tuple(kk), tuple(cc), bb.tobytes())
         for kk, cc, bb in zip(k_s, c_s, b_all, strict=True)
     ]
+    keys = [(*key, tuple(sy.rows), sy.dt) for key in systems]
     new = {}
     for i, key in enumerate(keys):
         if used[i] and key not in sy.cache and key not in new:
@@ -326,7 +329,12 @@ def _prepare(m, iv, used, sy):
     if new:
         idx = np.fromiter(new.values(), int)
         a, b = _state_space_batch(m, k_s[idx], c_s[idx], b_all[idx])
-        modals = _modal_batch(a, b)
+        modal_keys = [("modal", systems[i]) for i in idx]
+        missing = [j for j, key in enumerate(modal_keys) if key not in sy.cache]
+        if missing:
+            for j, md in zip(missing, _modal_batch(a[missing], b), strict=True):
+                sy.cache[modal_keys[j]] = md
+        modals = [sy.cache[key] for key in modal_keys]
         for md in modals:
             _check_dt(md.omega_max, sy.dt, sy.case_id)
         c_out = output_matrices(m, a, sy.rows)
