@@ -97,7 +97,19 @@ def test_rao_equals_time_domain_single_sinusoid(linear_model, period):
         assert abs(got[name] - want[name]) <= 0.01 * abs(want[name]), name
 
 
-def test_time_domain_equals_frequency_domain_batch(model):
+@pytest.mark.parametrize(
+    "feed_step, tol", [(0.05, 2e-3), (None, 5e-3)], ids=["fine-feed", "default-feed"]
+)
+def test_time_domain_equals_frequency_domain_batch(model, monkeypatch, feed_step, tol):
+    """The exact modal recursion against the frequency-domain solution (exact derivatives
+    of the TMDs' second-order loads): to 0.2 % of the std with the loads' first-order feed
+    on the output grid, to 0.5 % with the default coarser feed
+    (:data:`~fowtwin.engines.surrogate.cases.SECOND_ORDER_STEP`), whose std error is
+    < 0.03 %."""
+    from fowtwin.engines.surrogate import cases
+
+    if feed_step is not None:
+        monkeypatch.setattr(cases, "SECOND_ORDER_STEP", feed_step)
     eta = random_record(1200.0, 0.1)
     k, c = tuned(28.5, 0.15)
     case = Case(elevation=eta, schedule=constant_schedule(k, c), dt=0.05)
@@ -118,7 +130,8 @@ def test_time_domain_equals_frequency_domain_batch(model):
     ):
         a = td[name].values
         b = fd[name].isel(case=0).values
-        assert np.max(np.abs(a - b)) < 2e-3 * np.std(b), name
+        assert np.max(np.abs(a - b)) < tol * np.std(b), name
+        assert abs(np.std(a) / np.std(b) - 1) < 3e-4, name
     assert not np.allclose(fd.PtfmPitch[0], fd.PtfmPitch[1])
 
 

@@ -38,7 +38,12 @@ from fowtwin.engines.surrogate.frequency import (
     equivalent_damping,
     record_band,
 )
-from fowtwin.engines.surrogate.modal import Intervals, Systems, run_intervals
+from fowtwin.engines.surrogate.modal import (
+    Intervals,
+    Systems,
+    fastest_mode,
+    run_intervals,
+)
 from fowtwin.engines.surrogate.model import N_Q, N_TMD, SurrogateModel
 
 logger = logging.getLogger(__name__)
@@ -280,14 +285,52 @@ def _RESPONSE_ROWS(m):  # noqa: N802
     return [("q", 0), ("q", 1), ("q", 2), ("u", 0), ("u", 1), ("u", _mirror(m)[2])]
 
 
+#: Largest step of the first-order pass that feeds the TMDs' second-order loads [s] (exact
+#: FOH stepping of forces linear between samples, derivatives by central differences, the
+#: loads interpolated linearly back to the output grid). Against a feed on a 0.05 s grid
+#: (SS2 and SS4, 2400 s, TMDs tuned to Tp) it changes the pitch std by +0.03-0.04 % and
+#: the pitch change from zeta 0.1 to 0.8 by 0.02-0.03 percentage points; the error grows as
+#: the step squared. At dt = 0.05 s the pass costs a quarter of an output-grid pass.
+SECOND_ORDER_STEP = 0.2
+
+
+def _coarse_factor(rec, initial, omega_max):
+    """Output steps per step of the second-order feed pass: at most
+    :data:`SECOND_ORDER_STEP` and half the aliasing step of the fastest mode
+    ``omega_max`` [rad s-1]; a periodic start needs a whole number of coarse steps per
+    record period."""
+    step = min(SECOND_ORDER_STEP, 0.5 * np.pi / omega_max)
+    k = max(1, int(np.floor(step / rec.dt + 1e-9)))
+    if initial == "periodic":
+        while rec.n_f % k:
+            k -= 1
+    return k
+
+
 def with_tmd_second_order(m, f, iv, rec, cid, cache, initial):
     """The hull forces ``f`` plus the TMDs' second-order loads
     (:func:`~fowtwin.engines.surrogate.forces.tmd_second_order`) of the first-order
-    response to ``f`` on the intervals ``iv`` (one extra pass of the recursion)."""
-    first = Systems(_RESPONSE_ROWS(m), rec.dt, cid, cache)
-    r1 = run_intervals(m, f, iv, first, initial)
+    response to ``f`` on the intervals ``iv``: one extra pass of the recursion, on a grid of
+    step <= :data:`SECOND_ORDER_STEP` (the interval boundaries rounded to it), the loads
+    interpolated linearly back to the output grid."""
+    k = _coarse_factor(rec, initial, fastest_mode(m, iv, cache))
+    n_c = (rec.n_steps - 1) // k + 1
+    starts = np.minimum(np.rint(np.asarray(iv.starts) / k).astype(int), n_c)
+    coarse = Intervals(
+        starts, np.diff(np.append(starts, n_c)), iv.stiffness, iv.damping, iv.drag
+    )
+    f_c = f[::k] if initial == "periodic" else f[: (n_c - 1) * k + 1 : k]
+    first = Systems(_RESPONSE_ROWS(m), rec.dt * k, cid, cache)
+    r1 = run_intervals(m, f_c, coarse, first, initial)
+    loads = tmd_second_order(m, r1[:, :3], r1[:, 3:6], rec.dt * k)
     out = f.copy()
-    out[: rec.n_steps] += tmd_second_order(m, r1[:, :3], r1[:, 3:6], rec.dt)
+    if k == 1:
+        out[: rec.n_steps] += loads
+    else:
+        t_c = np.arange(n_c) * k
+        t = np.arange(rec.n_steps)
+        for j in (0, 2):  # surge and pitch (no heave load)
+            out[: rec.n_steps, j] += np.interp(t, t_c, loads[:, j])
     return out
 
 

@@ -170,8 +170,9 @@ def assemble(m, rows, y, names, k_t, c_t, eta_t):
         elif kind == "twr":
             th = row("q", 2) + q0[2]
             t, _s_q, g_q = m.tower_flex
-            hull = np.stack([row("q", j) + q0[j] for j in range(3)], axis=-1)
-            gravity = m.g * (sx * np.cos(th) + s_ * np.sin(th)) + g_q * (hull @ t)
+            gravity = m.g * (sx * np.cos(th) + s_ * np.sin(th))
+            for j in np.flatnonzero(t * g_q):  # the condensed mode's deflection, t.q
+                gravity += (g_q * t[j]) * (row("q", j) + q0[j])
             data[name] = (row("twr", 0) + gravity) / 1000.0  # kN m
         elif kind == "ZQ":
             data[name] = row("u", i)

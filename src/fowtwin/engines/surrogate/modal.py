@@ -23,7 +23,7 @@ import numpy as np
 from fowtwin.engines.surrogate.channels import feedthrough, output_matrices
 from fowtwin.engines.surrogate.model import N_HULL, N_Q
 
-__all__ = ["Intervals", "Systems", "run_intervals"]
+__all__ = ["Intervals", "Systems", "fastest_mode", "run_intervals"]
 
 
 def _state_space(m, stiffness, damping, b_drag):
@@ -310,31 +310,49 @@ class Systems:
     cache: dict = field(default_factory=dict)
 
 
+def _system_keys(iv):
+    """Cache keys (K, C, B_eq) of the systems of ``iv``, and B_eq per interval."""
+    b_all = np.broadcast_to(iv.drag, (len(iv.stiffness), 3, 3))
+    keys = [
+        (tuple(kk), tuple(cc), bb.tobytes())
+        for kk, cc, bb in zip(iv.stiffness, iv.damping, b_all, strict=True)
+    ]
+    return keys, b_all
+
+
+def _modals(m, iv, idx, cache):
+    """State matrices (len(idx), n, n) and :class:`_Modal` of the intervals ``idx`` of
+    ``iv``; the eigen-decompositions are cached in ``cache`` (for any output rows and
+    step), the missing ones decomposed together (one batched eigen-solve)."""
+    keys, b_all = _system_keys(iv)
+    a, b = _state_space_batch(m, iv.stiffness[idx], iv.damping[idx], b_all[idx])
+    modal_keys = [("modal", keys[i]) for i in idx]
+    missing = [j for j, key in enumerate(modal_keys) if key not in cache]
+    if missing:
+        for j, md in zip(missing, _modal_batch(a[missing], b), strict=True):
+            cache[modal_keys[j]] = md
+    return a, [cache[key] for key in modal_keys]
+
+
+def fastest_mode(m, iv, cache):
+    """Largest modal frequency [rad s-1] of the systems of ``iv`` (decomposed into
+    ``cache``)."""
+    idx = np.flatnonzero(np.asarray(iv.lengths) > 0)
+    return max(md.omega_max for md in _modals(m, iv, idx, cache)[1])
+
+
 def _prepare(m, iv, used, sy):
     """Cache keys of the systems (K, C, B_eq) of ``iv`` and propagators for the used ones
-    missing from ``sy.cache``. Their eigen-decompositions are cached too (shared by the
-    Systems of other output rows on the same cache), the missing ones decomposed together
-    (one batched eigen-solve)."""
-    k_s, c_s = iv.stiffness, iv.damping
-    b_all = np.broadcast_to(iv.drag, (len(k_s), 3, 3))
-    systems = [
-        (tuple(kk), tuple(cc), bb.tobytes())
-        for kk, cc, bb in zip(k_s, c_s, b_all, strict=True)
-    ]
+    missing from ``sy.cache`` (their eigen-decompositions shared through the cache with
+    Systems of other output rows and steps)."""
+    systems, _b = _system_keys(iv)
     keys = [(*key, tuple(sy.rows), sy.dt) for key in systems]
     new = {}
     for i, key in enumerate(keys):
         if used[i] and key not in sy.cache and key not in new:
             new[key] = i
     if new:
-        idx = np.fromiter(new.values(), int)
-        a, b = _state_space_batch(m, k_s[idx], c_s[idx], b_all[idx])
-        modal_keys = [("modal", systems[i]) for i in idx]
-        missing = [j for j, key in enumerate(modal_keys) if key not in sy.cache]
-        if missing:
-            for j, md in zip(missing, _modal_batch(a[missing], b), strict=True):
-                sy.cache[modal_keys[j]] = md
-        modals = [sy.cache[key] for key in modal_keys]
+        a, modals = _modals(m, iv, np.fromiter(new.values(), int), sy.cache)
         for md in modals:
             _check_dt(md.omega_max, sy.dt, sy.case_id)
         c_out = output_matrices(m, a, sy.rows)
