@@ -121,7 +121,8 @@ detection:
   ga:                        # fowtwin.ga settings (schema $defs/ga_settings)
     mode: batch              # batch (vectorised populations) | scatter (one job per individual)
     population: 60           # paper: 60 individuals
-    gens_per_step: 20        # generations per job/checkpoint (result does not depend on it)
+    gens_per_step: 60        # generations per job/checkpoint (result does not depend on it;
+                             # with the surrogate one step holds a whole GA: fewer, longer jobs)
     seed: 1                  # with the problem name, seeds Python's random and NumPy
     hall_of_fame: 5          # best distinct individuals kept
     elite: 1                 # best individual survives every generation

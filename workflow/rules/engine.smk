@@ -5,9 +5,11 @@ localrules:
     engine,
 
 
+# First in line (priority): the lookup, characterization, validation and run stages wait on it.
 rule build_surrogate:
     output:
         model="results/model/surrogate.nc",
+    priority: 10
     log:
         "logs/engine/build_surrogate.log",
     params:
