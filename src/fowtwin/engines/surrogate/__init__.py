@@ -60,6 +60,7 @@ from fowtwin.engines.surrogate.cases import (
     _check_gain_sets,
     _check_initial,
     _simulate_one,
+    prepare_second_order,
     with_tmd_second_order,
 )
 from fowtwin.engines.surrogate.channels import (
@@ -221,7 +222,10 @@ def _constant_rest(m, rec, so, k, c, b_eq, rows):
     p = k.shape[0]
     y = np.empty((p, rec.n_steps, len(rows)))
     sy = Systems(rows, rec.dt, "batch")
-    _prepare(m, Intervals(None, None, k, c, b_eq), np.ones(p, bool), sy)
+    sets = Intervals(np.zeros(p, int), np.ones(p, int), k, c, b_eq)
+    _prepare(m, sets, np.ones(p, bool), sy)
+    if so:
+        prepare_second_order(m, sets, rec, "batch", sy.cache, "rest")
     for i in range(p):
         one = Intervals([0], [rec.n_steps], k[i : i + 1], c[i : i + 1], b_eq[i])
         f_i = (

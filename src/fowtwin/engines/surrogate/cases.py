@@ -41,6 +41,7 @@ from fowtwin.engines.surrogate.frequency import (
 from fowtwin.engines.surrogate.modal import (
     Intervals,
     Systems,
+    _prepare,
     fastest_mode,
     run_intervals,
 )
@@ -305,6 +306,37 @@ def _coarse_factor(rec, initial, omega_max):
         while rec.n_f % k:
             k -= 1
     return k
+
+
+def prepare_second_order(m, iv, rec, cid, cache, initial):
+    """Decompose, in one batch per feed step, the first-order feed systems of
+    :func:`with_tmd_second_order` for every system of ``iv`` (each then found in
+    ``cache``): the population path's many one-interval cases."""
+    idx = np.flatnonzero(np.asarray(iv.lengths) > 0)
+    steps = np.array(
+        [_coarse_factor(rec, initial, fastest_mode(m, _one(iv, i), cache)) for i in idx]
+    )
+    for k in np.unique(steps):
+        sub = idx[steps == k]
+        group = Intervals(
+            np.zeros(sub.size, int),
+            np.ones(sub.size, int),
+            iv.stiffness[sub],
+            iv.damping[sub],
+            np.broadcast_to(iv.drag, (len(iv.stiffness), 3, 3))[sub],
+        )
+        _prepare(
+            m,
+            group,
+            np.ones(sub.size, bool),
+            Systems(_RESPONSE_ROWS(m), rec.dt * k, cid, cache),
+        )
+
+
+def _one(iv, i):
+    """Interval i of ``iv`` alone."""
+    drag = np.broadcast_to(iv.drag, (len(iv.stiffness), 3, 3))[i]
+    return Intervals([0], [1], iv.stiffness[i : i + 1], iv.damping[i : i + 1], drag)
 
 
 def with_tmd_second_order(m, f, iv, rec, cid, cache, initial):
