@@ -273,3 +273,42 @@ def test_condensed_tower_lengthens_the_pitch_period_as_the_4dof_model(ds):
     assert rigid[2] == pytest.approx(28.22, rel=0.003)
     assert flex[2] == pytest.approx(28.61, rel=0.005)
     assert flex[1] == pytest.approx(rigid[1], rel=0.002)  # heave: tower barely couples
+
+
+def _fresh_python(code):
+    """Run ``code`` in a fresh interpreter (its own sys.modules) and return its stdout."""
+    import subprocess
+    import sys
+
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300
+    )
+    assert out.returncode == 0, out.stderr
+    return out.stdout.split()
+
+
+def test_reading_the_deck_does_not_import_rosco_toolbox_or_wisdem():
+    """The model builder's deck reader and the case-deck writer load openfast_io without
+    rosco's toolbox (which imports WISDEM, seconds per process) and still read the deck."""
+    code = (
+        "import sys\n"
+        "from fowtwin.deck import read_deck\n"
+        "from fowtwin.engines.openfast_base import _writer_class\n"
+        "deck = read_deck()\n"
+        "_writer_class()\n"
+        "print(float(deck['elastodyn']['PtfmMass']) > 0, 'wisdem' in sys.modules,\n"
+        "      'rosco.toolbox.utilities' in sys.modules)\n"
+    )
+    assert _fresh_python(code) == ["True", "False", "False"]
+
+
+def test_openfast_io_reader_is_reloaded_with_rosco_for_the_discon_file():
+    """A reader first loaded without rosco (no DISCON step) is loaded again with it for a
+    caller that reads the DISCON file (the OpenFAST engine's base deck)."""
+    code = (
+        "from fowtwin.deck import openfast_io_module\n"
+        "print(openfast_io_module('FAST_reader', rosco=False).ROSCO)\n"
+        "print(openfast_io_module('FAST_reader', rosco=True).ROSCO)\n"
+        "print(openfast_io_module('FAST_reader', rosco=False).ROSCO)\n"
+    )
+    assert _fresh_python(code) == ["False", "True", "True"]

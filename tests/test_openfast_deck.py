@@ -57,9 +57,9 @@ def _scheduled_case(fidelity="simplified"):
 
 
 def _reread(fst):
-    from openfast_io.FAST_reader import InputReader_OpenFAST
+    from fowtwin.deck import openfast_io_module
 
-    reader = InputReader_OpenFAST()
+    reader = openfast_io_module("FAST_reader", rosco=True).InputReader_OpenFAST()
     reader.FAST_InputFile = fst.name
     reader.FAST_directory = str(fst.parent)
     with contextlib.redirect_stdout(io.StringIO()):

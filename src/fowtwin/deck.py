@@ -9,7 +9,9 @@ and the TMDs' end-stop positions (:func:`stc_stop_positions`, the default stroke
 
 The deck and ROSCO's controller library are found through the ``rosco`` distribution's
 metadata (its list of installed files), without importing rosco: importing its toolbox
-imports all of WISDEM, seconds per process. Look-ups are cached per process.
+imports all of WISDEM, seconds per process. Look-ups are cached per process. For the same
+reason openfast_io's reader and writer are imported without rosco's toolbox wherever the
+ROSCO DISCON file is not needed (:func:`openfast_io_module`).
 
 References
 ----------
@@ -22,7 +24,9 @@ References
 from __future__ import annotations
 
 import functools
+import importlib
 import importlib.metadata
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -320,6 +324,46 @@ def stc_stop_positions(path=None):
     return psp, nsp
 
 
+#: The rosco module that openfast_io imports only to read and write ROSCO's DISCON file (and
+#: with it all of WISDEM: seconds per process).
+_ROSCO_UTILITIES = "rosco.toolbox.utilities"
+
+
+def openfast_io_module(name, *, rosco):
+    """``openfast_io.{name}`` (``FAST_reader`` or ``FAST_writer``), imported without
+    rosco's toolbox unless ``rosco`` is true.
+
+    Blocking it (``None`` in ``sys.modules`` while the module loads) makes openfast_io's
+    guarded import fail, so the module loads in well under a second and skips only its
+    DISCON step (its flag ``ROSCO`` is false). A module first loaded that way is loaded
+    again with rosco when a caller needs the DISCON file (``rosco=True``); if rosco is
+    already loaded it is used as is.
+
+    Parameters
+    ----------
+    name : str
+    rosco : bool
+        The caller reads or writes the DISCON file through openfast_io.
+
+    Returns
+    -------
+    module
+    """
+    full = f"openfast_io.{name}"
+    module = sys.modules.get(full)
+    if module is None:
+        if rosco or _ROSCO_UTILITIES in sys.modules:
+            return importlib.import_module(full)
+        sys.modules[_ROSCO_UTILITIES] = None
+        try:
+            return importlib.import_module(full)
+        finally:
+            del sys.modules[_ROSCO_UTILITIES]
+    if rosco and not getattr(module, "ROSCO", True):
+        return importlib.reload(module)
+    return module
+
+
 def read_deck(deck_dir=None):
     """Read the parts of an OpenFAST deck the surrogate needs, with ``openfast_io``.
 
@@ -340,11 +384,10 @@ def read_deck(deck_dir=None):
         If the deck has no ElastoDyn, HydroDyn (potential flow) or MoorDyn file, or a file
         cannot be parsed.
     """
-    from openfast_io.FAST_reader import InputReader_OpenFAST
-
+    reader_class = openfast_io_module("FAST_reader", rosco=False).InputReader_OpenFAST
     fst_path = deck_file(deck_dir)
     folder = fst_path.parent
-    reader = InputReader_OpenFAST()
+    reader = reader_class()
     reader.FAST_InputFile = fst_path.name
     reader.FAST_directory = str(folder)
     current = fst_path  # the file being read, named in the error

@@ -24,13 +24,18 @@ import os
 import pickle
 import re
 import shutil
-import sys
 import tempfile
 import threading
 import types
 from pathlib import Path
 
-from fowtwin.deck import base_deck_dir, deck_file, failing_file, rosco_discon_library
+from fowtwin.deck import (
+    base_deck_dir,
+    deck_file,
+    failing_file,
+    openfast_io_module,
+    rosco_discon_library,
+)
 from fowtwin.errors import DeckError
 
 __all__ = ["STDOUT_LOCK", "load_base_deck", "write_deck_files"]
@@ -43,11 +48,10 @@ STDOUT_LOCK = threading.Lock()
 
 
 def _read_base_deck(deck_dir, templates):
-    """(fst_vt, StC template vt) of the base deck, read with openfast_io (imports rosco)."""
-    from openfast_io.FAST_reader import InputReader_OpenFAST
-
+    """(fst_vt, StC template vt) of the base deck, read with openfast_io (imports rosco, for
+    the DISCON file)."""
     fst = deck_file(deck_dir)
-    reader = InputReader_OpenFAST()
+    reader = openfast_io_module("FAST_reader", rosco=True).InputReader_OpenFAST()
     reader.FAST_InputFile = fst.name
     reader.FAST_directory = str(fst.parent)
     reader.path2dll = str(rosco_discon_library())
@@ -185,23 +189,10 @@ def _write_atomic(path, data):
 
 
 def _writer_class():
-    """``openfast_io``'s ``InputWriter_OpenFAST``, imported without ``rosco.toolbox``.
-
-    The writer module imports ``rosco.toolbox.utilities`` (and with it WISDEM) only to
-    render DISCON.IN; fowtwin renders that file itself (:class:`_CaseWriter`), so the import
-    is blocked while the module loads (``None`` in ``sys.modules`` makes it fail, and
-    openfast_io then skips its DISCON step). If rosco is already loaded it is used as is.
-    """
-    name = "rosco.toolbox.utilities"
-    if "openfast_io.FAST_writer" not in sys.modules and name not in sys.modules:
-        sys.modules[name] = None
-        try:
-            from openfast_io.FAST_writer import InputWriter_OpenFAST
-        finally:
-            del sys.modules[name]
-    from openfast_io.FAST_writer import InputWriter_OpenFAST
-
-    return InputWriter_OpenFAST
+    """``openfast_io``'s ``InputWriter_OpenFAST``, imported without ``rosco.toolbox``
+    (:func:`fowtwin.deck.openfast_io_module`): fowtwin renders DISCON.IN itself
+    (:class:`_CaseWriter`), so openfast_io's DISCON step is not needed."""
+    return openfast_io_module("FAST_writer", rosco=False).InputWriter_OpenFAST
 
 
 def _render_discon(discon, folder, root):
