@@ -97,15 +97,13 @@ def test_rao_equals_time_domain_single_sinusoid(linear_model, period):
         assert abs(got[name] - want[name]) <= 0.01 * abs(want[name]), name
 
 
-@pytest.mark.parametrize(
-    "feed_step, tol", [(0.05, 2e-3), (None, 5e-3)], ids=["fine-feed", "default-feed"]
-)
-def test_time_domain_equals_frequency_domain_batch(model, monkeypatch, feed_step, tol):
+@pytest.mark.parametrize("feed_step", [0.05, None], ids=["fine-feed", "default-feed"])
+def test_time_domain_equals_frequency_domain_batch(model, monkeypatch, feed_step):
     """The exact modal recursion against the frequency-domain solution (exact derivatives
-    of the TMDs' second-order loads): to 0.2 % of the std with the loads' first-order feed
-    on the output grid, to 0.5 % with the default coarser feed
-    (:data:`~fowtwin.engines.surrogate.cases.SECOND_ORDER_STEP`), whose std error is
-    < 0.03 %."""
+    of the TMDs' second-order loads), to 0.2 % of the std, with the loads' first-order feed
+    on the output grid and with the default coarser feed
+    (:data:`~fowtwin.engines.surrogate.cases.SECOND_ORDER_STEP`)."""
+    tol = 2e-3
     from fowtwin.engines.surrogate import cases
 
     if feed_step is not None:
@@ -131,7 +129,7 @@ def test_time_domain_equals_frequency_domain_batch(model, monkeypatch, feed_step
         a = td[name].values
         b = fd[name].isel(case=0).values
         assert np.max(np.abs(a - b)) < tol * np.std(b), name
-        assert abs(np.std(a) / np.std(b) - 1) < 3e-4, name
+        assert abs(np.std(a) / np.std(b) - 1) < 1e-4, name
     assert not np.allclose(fd.PtfmPitch[0], fd.PtfmPitch[1])
 
 
@@ -269,7 +267,15 @@ def _tmd_loads_by_hand(m, t, amp, w):
     x_dd = -(w_x**2) * x_a * c(w_x * t)
     q_surge = -(u_dd * th[:, None] + 2 * u_d * th_d[:, None] + u * th_dd[:, None])
     acc = m.g * th[:, None] - x_dd[:, None] - m.z_tmd * th_dd[:, None]
-    return q_surge @ m.m_tmd, (u * acc) @ m.m_tmd, (u, th, x_dd, th_dd)
+    x_d = -w_x * x_a * s_(w_x * t)
+    zeros = np.zeros_like(t)
+    rates = (
+        np.stack([x_d, zeros, th_d], axis=1),
+        np.stack([x_dd, zeros, th_dd], axis=1),
+        u_d,
+        u_dd,
+    )
+    return q_surge @ m.m_tmd, (u * acc) @ m.m_tmd, (u, th, x_dd, th_dd), rates
 
 
 def test_tmd_second_order_loads_time_and_frequency_domain(model):
@@ -289,7 +295,7 @@ def test_tmd_second_order_loads_time_and_frequency_domain(model):
     bins = np.array([60, 29, 58])
     w = 2 * np.pi * bins / (n * dt)
     amp = (np.array([1.5, -0.8, -0.8]), 0.02, 0.7)
-    q_surge, q_pitch, (u, th, _x_dd, _th_dd) = _tmd_loads_by_hand(model, t, amp, w)
+    q_surge, q_pitch, (u, th, _x_dd, _th_dd), _ = _tmd_loads_by_hand(model, t, amp, w)
     q = np.stack(
         [amp[2] * np.cos(w[2] * t), np.zeros(n), th - model.equilibrium[2]], axis=1
     )
@@ -314,7 +320,7 @@ def test_tmd_second_order_loads_time_and_frequency_domain(model):
     # time domain, central differences on a fine grid: second-order accurate
     fine = 0.05
     tf = np.arange(int(n * dt / fine)) * fine
-    qs_f, qp_f, (u_f, th_f, _, _) = _tmd_loads_by_hand(model, tf, amp, w)
+    qs_f, qp_f, (u_f, th_f, _, _), rates = _tmd_loads_by_hand(model, tf, amp, w)
     q_f = np.stack(
         [amp[2] * np.cos(w[2] * tf), np.zeros(tf.size), th_f - model.equilibrium[2]],
         axis=1,
@@ -322,6 +328,10 @@ def test_tmd_second_order_loads_time_and_frequency_domain(model):
     loads = tmd_second_order(model, q_f, u_f, fine)[2:-2]
     np.testing.assert_allclose(loads[:, 0], qs_f[2:-2], atol=1e-3 * np.abs(qs_f).max())
     np.testing.assert_allclose(loads[:, 2], qp_f[2:-2], atol=1e-3 * np.abs(qp_f).max())
+    # with the exact rates (the feed pass's velocity and acceleration rows): exact
+    exact = tmd_second_order(model, q_f, u_f, rates=rates)
+    np.testing.assert_allclose(exact[:, 0], qs_f, atol=1e-10 * np.abs(qs_f).max())
+    np.testing.assert_allclose(exact[:, 2], qp_f, atol=1e-10 * np.abs(qp_f).max())
 
 
 def test_second_order_force_between_qtf_nodes_is_the_bilinear_qtf_sum(model):

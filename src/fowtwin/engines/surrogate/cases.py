@@ -282,17 +282,23 @@ def _attrs(m, fidelity, case_id, second_order, initial):
 
 
 def _RESPONSE_ROWS(m):  # noqa: N802
-    """Rows of the hull displacements and the (mirrored) TMD strokes."""
-    return [("q", 0), ("q", 1), ("q", 2), ("u", 0), ("u", 1), ("u", _mirror(m)[2])]
+    """Rows of the hull displacements, velocities and accelerations and of the (mirrored)
+    TMD strokes and their rates: (q, q', q'', u, u', u'') of
+    :func:`~fowtwin.engines.surrogate.forces.tmd_second_order`, 3 rows each."""
+    tmds = (0, 1, _mirror(m)[2])
+    return [
+        *((kind, d) for kind in ("q", "qd", "qdd") for d in range(3)),
+        *((kind, i) for kind in ("u", "ud", "udd") for i in tmds),
+    ]
 
 
-#: Largest step of the first-order pass that feeds the TMDs' second-order loads [s] (exact
-#: FOH stepping of forces linear between samples, derivatives by central differences, the
-#: loads interpolated linearly back to the output grid). Against a feed on a 0.05 s grid
-#: (SS2 and SS4, 2400 s, TMDs tuned to Tp) it changes the pitch std by +0.03-0.04 % and
-#: the pitch change from zeta 0.1 to 0.8 by 0.02-0.03 percentage points; the error grows as
-#: the step squared. At dt = 0.05 s the pass costs a quarter of an output-grid pass.
-SECOND_ORDER_STEP = 0.2
+#: Largest step of the first-order pass that feeds the TMDs' second-order loads [s]: exact
+#: FOH stepping of forces linear between samples, the loads from the exact rates of the
+#: response (velocity and acceleration rows), interpolated linearly back to the output
+#: grid. Against a feed on a 0.05 s grid (SS2 and SS4, 2400 s, TMDs tuned to Tp) it changes
+#: the pitch std by < 1e-4 and the pitch change from zeta 0.1 to 0.8 by < 0.01 percentage
+#: points. At dt = 0.05 s the pass costs a sixth of an output-grid pass.
+SECOND_ORDER_STEP = 0.3
 
 
 def _coarse_factor(rec, initial, omega_max):
@@ -354,7 +360,8 @@ def with_tmd_second_order(m, f, iv, rec, cid, cache, initial):
     f_c = f[::k] if initial == "periodic" else f[: (n_c - 1) * k + 1 : k]
     first = Systems(_RESPONSE_ROWS(m), rec.dt * k, cid, cache)
     r1 = run_intervals(m, f_c, coarse, first, initial)
-    loads = tmd_second_order(m, r1[:, :3], r1[:, 3:6], rec.dt * k)
+    q, q_d, q_dd, u, u_d, u_dd = np.split(r1, 6, axis=1)
+    loads = tmd_second_order(m, q, u, rates=(q_d, q_dd, u_d, u_dd))
     out = f.copy()
     if k == 1:
         out[: rec.n_steps] += loads

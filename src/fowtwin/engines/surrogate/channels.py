@@ -1,8 +1,9 @@
 """From the surrogate's linear state to fowtwin's channels: one table for every path.
 
 The linear outputs ("rows") are ``("q", d)`` hull displacements (surge, heave, pitch about
-the static equilibrium), ``("u", i)`` TMD strokes, ``("ud", i)`` stroke velocities and
-``("twr", 0)`` the inertial part of TwrBsMyt. :data:`CHANNEL_TABLE` says which rows each
+the static equilibrium), ``("qd", d)`` and ``("qdd", d)`` their velocities and
+accelerations, ``("u", i)``, ``("ud", i)`` and ``("udd", i)`` TMD strokes and their
+velocities and accelerations, and ``("twr", 0)`` the inertial part of TwrBsMyt. :data:`CHANNEL_TABLE` says which rows each
 channel needs and how it is assembled; the time-domain output matrices
 (:func:`output_matrices`), the frequency-domain rows (:func:`fd_rows`) and the channel
 assembly (:func:`assemble`) all read it.
@@ -50,6 +51,10 @@ _KIND_ROWS = {
 
 #: State index of row kinds that pick one state: offset + index.
 _STATE_OFFSET = {"q": 0, "u": N_HULL, "ud": N_Q + N_HULL, "qd": N_Q}
+
+#: Generalised coordinate of the acceleration row kinds: offset + index (a row of the
+#: state equation, with the hull force's direct term in :func:`feedthrough`).
+_ACCELERATION_OFFSET = {"qdd": 0, "udd": N_HULL}
 
 #: Rows of the hull velocities (surge, heave, pitch), for the drag windows of a start away
 #: from the equilibrium (:func:`fowtwin.engines.surrogate.cases._windowed_drag`).
@@ -111,16 +116,22 @@ def output_matrices(m, a, rows):
     for r, (kind, i) in enumerate(rows):
         if kind == "twr":
             c[..., r, :] = _tower_coef(m) @ a[..., N_Q : N_Q + 3, :]
+        elif kind in _ACCELERATION_OFFSET:
+            c[..., r, :] = a[..., N_Q + _ACCELERATION_OFFSET[kind] + i, :]
         else:
             c[..., r, _STATE_OFFSET[kind] + i] = 1.0
     return c
 
 
 def feedthrough(m, rows):
-    """Direct hull-force term D (rows, 3) of the output rows (only ``twr`` has one)."""
+    """Direct hull-force term D (rows, 3) of the output rows (``twr`` and the
+    accelerations have one)."""
     d = np.zeros((len(rows), N_HULL))
-    if ("twr", 0) in rows:
-        d[rows.index(("twr", 0))] = _tower_coef(m) @ m.mass_inv[:3, :N_HULL]
+    for r, (kind, i) in enumerate(rows):
+        if kind == "twr":
+            d[r] = _tower_coef(m) @ m.mass_inv[:3, :N_HULL]
+        elif kind in _ACCELERATION_OFFSET:
+            d[r] = m.mass_inv[_ACCELERATION_OFFSET[kind] + i, :N_HULL]
     return d
 
 

@@ -229,9 +229,9 @@ def tmd_second_order_terms(m, theta, x_dd, th_dd, u):
     return s, q_pitch
 
 
-def tmd_second_order(m, q, u, dt):
-    """The TMDs' second-order hull loads (:func:`tmd_second_order_terms`) of a response on
-    a grid of step ``dt`` [s], derivatives by central differences.
+def tmd_second_order(m, q, u, dt=None, *, rates=None):
+    """The TMDs' second-order hull loads (:func:`tmd_second_order_terms`) of a response,
+    with its exact rates or, without them, derivatives by central differences.
 
     Parameters
     ----------
@@ -240,8 +240,12 @@ def tmd_second_order(m, q, u, dt):
         Hull displacement from the equilibrium (surge [m], heave [m], pitch [rad]).
     u : numpy.ndarray, shape (n, 3)
         TMD strokes [m].
-    dt : float
-        Sample step [s].
+    dt : float, optional
+        Sample step [s], for the central differences.
+    rates : tuple of arrays, optional
+        ``(q', q'', u', u'')`` shaped as ``q`` and ``u`` [SI s-1, SI s-2]; then
+        ``Q_surge = -s''`` by the product rule,
+        ``-sum m_i (u_i'' theta + 2 u_i' theta' + u_i theta'')``.
 
     Returns
     -------
@@ -253,10 +257,18 @@ def tmd_second_order(m, q, u, dt):
         return np.gradient(np.gradient(x, dt), dt)
 
     q = np.asarray(q, float)
-    s, q_pitch = tmd_second_order_terms(
-        m, q[:, 2] + m.equilibrium[2], dd(q[:, 0]), dd(q[:, 2]), np.asarray(u, float)
-    )
+    u = np.asarray(u, float)
+    theta = q[:, 2] + m.equilibrium[2]
     out = np.zeros(q.shape)
-    out[:, 0] = -dd(s)
-    out[:, 2] = q_pitch
+    if rates is None:
+        s, out[:, 2] = tmd_second_order_terms(m, theta, dd(q[:, 0]), dd(q[:, 2]), u)
+        out[:, 0] = -dd(s)
+        return out
+    q_d, q_dd, u_d, u_dd = rates
+    _s, out[:, 2] = tmd_second_order_terms(m, theta, q_dd[:, 0], q_dd[:, 2], u)
+    out[:, 0] = -(
+        (u_dd @ m.m_tmd) * theta
+        + 2 * (u_d @ m.m_tmd) * q_d[:, 2]
+        + (u @ m.m_tmd) * q_dd[:, 2]
+    )
     return out
