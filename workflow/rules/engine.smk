@@ -9,9 +9,9 @@ localrules:
 rule build_surrogate:
     output:
         model="results/model/surrogate.nc",
-    priority: 10
     log:
         "logs/engine/build_surrogate.log",
+    priority: 10
     params:
         deck_dir=config["engine"]["deck_dir"],
         tmd_mass=config["tmd"]["mass"],
