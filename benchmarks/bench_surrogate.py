@@ -7,7 +7,8 @@
   as in repeated evaluations of one record);
 * 60 one-hour cases with their own constant K/C (the lookup GA's population) through
   ``simulate_constant``: frequency domain (``initial_state="periodic"``) and time domain
-  from rest (``initial_state="rest"``);
+  from rest (``initial_state="rest"``); and the lookup GA's own call, 20 sets from rest at
+  dt 0.1 s;
 * cost against duration and against batch size, plotted to
   ``benchmarks/bench_surrogate.png``.
 
@@ -146,6 +147,18 @@ def main():
             f"{median_time(fd, args.repeats):.3f} s, time domain from rest "
             f"{median_time(td, max(1, args.repeats // 2)):.3f} s"
         )
+
+    # the lookup GA's own call: a population of 20 from rest at its step dt = 0.1 s
+    k20, c20 = population(20, rng)
+
+    def lookup_call():
+        sg.simulate_constant(eta, k20, c20, model=model, dt=0.1, channels=["PtfmPitch"])
+
+    lookup_call()
+    print(
+        f"20 cases x 1 h, constant K/C, PtfmPitch only, dt 0.1 s, from rest (the lookup "
+        f"GA's call): {median_time(lookup_call, args.repeats):.3f} s ({cpu_note()})"
+    )
 
     # scaling
     durations = [600.0, 1200.0, 1800.0, 3600.0, 7200.0]
