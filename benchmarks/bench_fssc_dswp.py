@@ -22,15 +22,10 @@ import yaml
 from _timing import median_times
 
 from fowtwin import waves
-from fowtwin.detection import DetectionObjective, evaluation_instants
+from fowtwin.detection import DetectionObjective
 from fowtwin.forecast import probe_test_train
-from fowtwin.forecast.fssc import (
-    DswpForecast,
-    block_bands,
-    forecast_record,
-    record_predictor,
-)
-from fowtwin.workflow import forecast_settings, synthesis
+from fowtwin.forecast.fssc import DswpForecast
+from fowtwin.workflow import forecast_dataset, forecast_settings, synthesis
 
 ROOT = Path(__file__).parents[1]
 DEPTH = 200.0  # results/model/surrogate.nc water_depth [m]
@@ -76,28 +71,17 @@ def main():
             **rest,
         ),
     )
-    dt = fc_cfg["probe"]["dt"]
-    horizon = dt * np.arange(1, int(fc_cfg["horizon_s"] / dt) + 1)
-    instants = evaluation_instants(train["time"].values, det["update_interval_s"])
 
     def record():
-        bands = block_bands(
-            ss,
-            spec["sequence"],
-            seed=spec["seed"],
-            energy_fraction=fc_cfg["predictor"]["energy_fraction"],
-            **syn,
+        return forecast_dataset(
+            train,
+            probe,
+            spec=spec,
+            sea_states=ss,
+            synthesis=syn,
+            settings=fc_cfg,
+            update_interval_s=det["update_interval_s"],
         )
-        pred = record_predictor(
-            bands,
-            ss,
-            distance_m=fc_cfg["probe"]["distance_m"],
-            depth_m=DEPTH,
-            dt=dt,
-            predictor=fc_cfg["predictor"],
-            horizon=horizon,
-        )
-        return forecast_record(pred, probe, train, instants, horizon, bands)
 
     fc = _timed("forecast record (forecast_record job)", record)
     genes = det["schemes"]["fssc"]["genes"]

@@ -43,7 +43,7 @@ def _hull():
     )
 
 
-def _probe(noise=0.0, rng=None):
+def _probe(noise=0.0, rng=None, distance_m=L):
     return probe_test_train(
         SEA_STATES,
         SEQ,
@@ -51,7 +51,7 @@ def _probe(noise=0.0, rng=None):
         ramp_s=RAMP,
         seed=SEED,
         dt=DT,
-        distance_m=L,
+        distance_m=distance_m,
         depth_m=DEPTH,
         noise_fraction=noise,
         rng=rng,
@@ -260,17 +260,7 @@ def test_probe_record_is_deterministic_for_config_and_seed(tmp_path):
 
 def test_probe_at_zero_distance_is_the_hull_train():
     hull = _hull()
-    probe = probe_test_train(
-        SEA_STATES,
-        SEQ,
-        BLOCK,
-        ramp_s=RAMP,
-        seed=SEED,
-        dt=DT,
-        distance_m=0.0,
-        depth_m=DEPTH,
-        n_components=150,
-    )
+    probe = _probe(distance_m=0.0)
     np.testing.assert_array_equal(
         probe["probe_elevation"].values, hull["Wave1Elev"].values
     )

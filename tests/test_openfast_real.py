@@ -107,18 +107,6 @@ def test_real_run_is_sane_and_stamped(scheduled_run):
 # --- locked TMDs and end stops (issue 15) -----------------------------------------------------
 
 
-def _burst(duration=300.0, dt=0.1, seed=0):
-    """Broad-band waves for 60 s, then calm: the hull then decays freely."""
-    rng = np.random.default_rng(seed)
-    t = np.arange(0.0, duration + dt / 2, dt)
-    eta = sum(
-        0.3 * np.sin(2 * np.pi * t / p + rng.uniform(0, 2 * np.pi))
-        for p in np.linspace(8.0, 30.0, 40)
-    )
-    eta *= np.where(t < 60.0, np.sin(np.pi * t / 60.0) ** 2, 0.0)
-    return xr.DataArray(eta, coords={"time": t}, dims="time", name="Wave1Elev")
-
-
 def _engine(tmp_path_factory, **settings):
     return get_engine(
         "openfast",
@@ -134,6 +122,7 @@ def test_locked_run_reproduces_the_locked_free_decay_periods(tmp_path_factory):
     """StCs off and the deck's own ballast: after a wave burst the hull oscillates at the
     locked free-decay periods of the characterization stage (within 3 %: the surrogate's
     decay and OpenFAST's deck differ in their hydrodynamic models, not in the lock)."""
+    from _records import burst_elevation
     from _surrogate_model import built_model
 
     from fowtwin.characterization.decay import (
@@ -143,7 +132,11 @@ def test_locked_run_reproduces_the_locked_free_decay_periods(tmp_path_factory):
     from fowtwin.engines import locked_schedule
 
     case = Case(
-        _burst(), locked_schedule(), fidelity="simplified", dt=0.05, name="locked"
+        burst_elevation(300.0),
+        locked_schedule(),
+        fidelity="simplified",
+        dt=0.05,
+        name="locked",
     )
     ds = _engine(tmp_path_factory).simulate(case)
     for n in (1, 2, 3):

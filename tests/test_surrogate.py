@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import scipy.integrate
 import xarray as xr
+from _records import burst_elevation
 from _surrogate_model import built_model
 
 from fowtwin import tmd
@@ -279,8 +280,8 @@ def _tmd_loads_by_hand(m, t, amp, w):
 
 
 def test_tmd_second_order_loads_time_and_frequency_domain(model):
-    """Both evaluations of the TMDs' second-order loads (time domain by central
-    differences, frequency domain on a coarse grid by exact derivatives) against the
+    """Both evaluations of the TMDs' second-order loads (time domain from exact rates,
+    frequency domain on a coarse grid by exact derivatives) against the
     expanded Lagrangian terms of three sinusoids: the products' sum and difference
     frequencies land on the right bins with the right amplitudes."""
     from fowtwin.engines.surrogate import _second_order_spectrum
@@ -317,18 +318,11 @@ def test_tmd_second_order_loads_time_and_frequency_domain(model):
     np.testing.assert_array_equal(spec[:, 1], 0.0)
     # the difference-frequency pitch moment (bins 60 - 29 = 31) is really there
     assert np.abs(spec[31, 2]) > 0.1 * np.abs(spec[:, 2]).max()
-    # time domain, central differences on a fine grid: second-order accurate
-    fine = 0.05
-    tf = np.arange(int(n * dt / fine)) * fine
-    qs_f, qp_f, (u_f, th_f, _, _), rates = _tmd_loads_by_hand(model, tf, amp, w)
+    # time domain, from the exact rates (the feed pass's velocity and acceleration rows)
+    qs_f, qp_f, (u_f, th_f, _, _), rates = _tmd_loads_by_hand(model, t, amp, w)
     q_f = np.stack(
-        [amp[2] * np.cos(w[2] * tf), np.zeros(tf.size), th_f - model.equilibrium[2]],
-        axis=1,
+        [amp[2] * np.cos(w[2] * t), np.zeros(n), th_f - model.equilibrium[2]], axis=1
     )
-    loads = tmd_second_order(model, q_f, u_f, fine)[2:-2]
-    np.testing.assert_allclose(loads[:, 0], qs_f[2:-2], atol=1e-3 * np.abs(qs_f).max())
-    np.testing.assert_allclose(loads[:, 2], qp_f[2:-2], atol=1e-3 * np.abs(qp_f).max())
-    # with the exact rates (the feed pass's velocity and acceleration rows): exact
     exact = tmd_second_order(model, q_f, u_f, rates=rates)
     np.testing.assert_allclose(exact[:, 0], qs_f, atol=1e-10 * np.abs(qs_f).max())
     np.testing.assert_allclose(exact[:, 2], qp_f, atol=1e-10 * np.abs(qp_f).max())
@@ -523,18 +517,6 @@ def test_drag_is_relinearised_per_window_of_a_changing_sea(model):
 # --- locked TMDs and the stroke limit --------------------------------------------------------
 
 
-def _burst(duration=600.0, dt=0.1, seed=0):
-    """Broad-band waves for 60 s, then calm: the hull then decays freely."""
-    rng = np.random.default_rng(seed)
-    t = np.arange(0.0, duration + dt / 2, dt)
-    eta = sum(
-        0.3 * np.sin(2 * np.pi * t / p + rng.uniform(0, 2 * np.pi))
-        for p in np.linspace(8.0, 30.0, 40)
-    )
-    eta *= np.where(t < 60.0, np.sin(np.pi * t / 60.0) ** 2, 0.0)
-    return xr.DataArray(eta, coords={"time": t}, dims="time", name="Wave1Elev")
-
-
 def test_locked_run_reproduces_the_locked_free_decay_periods(model):
     """A locked-TMD run's free oscillation after a wave burst has the characterization's
     free-decay periods (RK4 decay of the hull with the TMD masses riding along)."""
@@ -544,7 +526,9 @@ def test_locked_run_reproduces_the_locked_free_decay_periods(model):
     )
     from fowtwin.engines import locked_schedule
 
-    out = sg.simulate(Case(_burst(), locked_schedule(), dt=0.05), model=model)
+    out = sg.simulate(
+        Case(burst_elevation(600.0), locked_schedule(), dt=0.05), model=model
+    )
     assert out.attrs["tmd_locked"] == 1
     for n in (1, 2, 3):
         np.testing.assert_array_equal(out[f"SStC{n}_ZQ"].values, 0.0)

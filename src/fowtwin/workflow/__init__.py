@@ -31,6 +31,7 @@ _LAZY = {
     "probe_record_inputs": "fowtwin.workflow.config_values",
     "write_probe": "fowtwin.workflow.forecast",
     "write_forecast": "fowtwin.workflow.forecast",
+    "forecast_dataset": "fowtwin.workflow.forecast",
     "fig_test": "fowtwin.workflow.config_values",
     "ga_schemes": "fowtwin.workflow.config_values",
     "inherit_engine": "fowtwin.workflow.config_values",
@@ -150,6 +151,8 @@ __all__ = [
     "validation_case_names",
     "validation_openfast_settings",
     "validation_references",
+    "forecast_dataset",
+    "is_detector",
     "write_forecast",
     "write_probe",
 ]

@@ -26,6 +26,7 @@ from fowtwin.io import read_dataset, write_dataset
 logger = logging.getLogger(__name__)
 
 __all__ = [
+    "forecast_dataset",
     "model_depth",
     "read_probe_record",
     "write_forecast",
@@ -161,6 +162,53 @@ def write_probe(
     return ds
 
 
+def forecast_dataset(
+    train, probe, *, spec, sea_states, synthesis, settings, update_interval_s
+):
+    """The forecast record of one test from its train and probe record (datasets).
+
+    Parameters
+    ----------
+    train, probe : xarray.Dataset
+        The test train (``Wave1Elev``, ``block_start``, ``block_end``) and its probe record
+        (``probe_elevation``, attrs ``probe_distance_m``, ``water_depth_m``).
+    spec, sea_states, synthesis, settings, update_interval_s
+        As for :func:`write_forecast`.
+
+    Returns
+    -------
+    xarray.Dataset
+    """
+    dt = float(settings["probe"]["dt"])
+    horizon = dt * np.arange(1, int(np.floor(settings["horizon_s"] / dt + 1e-9)) + 1)
+    bands = block_bands(
+        sea_states,
+        spec["sequence"],
+        seed=spec["seed"],
+        energy_fraction=settings["predictor"]["energy_fraction"],
+        **synthesis,
+    )
+    predictor = record_predictor(
+        bands,
+        sea_states,
+        distance_m=float(probe.attrs["probe_distance_m"]),
+        depth_m=float(probe.attrs["water_depth_m"]),
+        dt=dt,
+        predictor=settings["predictor"],
+        horizon=horizon,
+    )
+    instants = evaluation_instants(train["time"].values, update_interval_s)
+    ds = forecast_record(predictor, probe, train, instants, horizon, bands)
+    ds.attrs["test"] = str(probe.attrs.get("test", ""))
+    logger.info(
+        "forecast: zone [%.0f, %.0f] s, nrms at %s s: %s",
+        *predictor.zone,
+        horizon[[0, horizon.size // 2, -1]],
+        np.round(ds["forecast_nrms_error"].values[[0, horizon.size // 2, -1]], 3),
+    )
+    return ds
+
+
 def write_forecast(
     output,
     *,
@@ -190,35 +238,16 @@ def write_forecast(
     Returns
     -------
     xarray.Dataset
+        :func:`forecast_dataset`.
     """
-    tr = read_dataset(train, required=["Wave1Elev", "block_start", "block_end"])
-    pr = read_dataset(probe, required=["probe_elevation"])
-    dt = float(settings["probe"]["dt"])
-    horizon = dt * np.arange(1, int(np.floor(settings["horizon_s"] / dt + 1e-9)) + 1)
-    bands = block_bands(
-        sea_states,
-        spec["sequence"],
-        seed=spec["seed"],
-        energy_fraction=settings["predictor"]["energy_fraction"],
-        **synthesis,
-    )
-    predictor = record_predictor(
-        bands,
-        sea_states,
-        distance_m=float(pr.attrs["probe_distance_m"]),
-        depth_m=float(pr.attrs["water_depth_m"]),
-        dt=dt,
-        predictor=settings["predictor"],
-        horizon=horizon,
-    )
-    instants = evaluation_instants(tr["time"].values, update_interval_s)
-    ds = forecast_record(predictor, pr, tr, instants, horizon, bands)
-    ds.attrs["test"] = str(pr.attrs.get("test", ""))
-    logger.info(
-        "forecast: zone [%.0f, %.0f] s, nrms at %s s: %s",
-        *predictor.zone,
-        horizon[[0, horizon.size // 2, -1]],
-        np.round(ds["forecast_nrms_error"].values[[0, horizon.size // 2, -1]], 3),
+    ds = forecast_dataset(
+        read_dataset(train, required=["Wave1Elev", "block_start", "block_end"]),
+        read_dataset(probe, required=["probe_elevation"]),
+        spec=spec,
+        sea_states=sea_states,
+        synthesis=synthesis,
+        settings=settings,
+        update_interval_s=update_interval_s,
     )
     write_dataset(ds, output, provenance=provenance)
     return ds

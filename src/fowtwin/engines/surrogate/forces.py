@@ -204,7 +204,8 @@ def tmd_second_order_terms(m, theta, x_dd, th_dd, u):
     large strokes make a slow pitch moment of up to a quarter of the wave drift moment
     (SS2). The engine evaluates them on its first-order response and adds them to the hull
     forces of a second pass (a perturbation step): in the time domain
-    (:func:`tmd_second_order`) and in the frequency domain, where ``Q_surge = w^2 S(w)``.
+    (:func:`tmd_second_order`, from exact rates) and in the frequency domain, where
+    ``Q_surge = w^2 S(w)``.
 
     Parameters
     ----------
@@ -229,9 +230,10 @@ def tmd_second_order_terms(m, theta, x_dd, th_dd, u):
     return s, q_pitch
 
 
-def tmd_second_order(m, q, u, dt=None, *, rates=None):
-    """The TMDs' second-order hull loads (:func:`tmd_second_order_terms`) of a response,
-    with its exact rates or, without them, derivatives by central differences.
+def tmd_second_order(m, q, u, rates):
+    """The TMDs' second-order hull loads (:func:`tmd_second_order_terms`) of a response and
+    its exact rates, ``Q_surge = -s''`` by the product rule
+    ``-sum m_i (u_i'' theta + 2 u_i' theta' + u_i theta'')``.
 
     Parameters
     ----------
@@ -240,31 +242,20 @@ def tmd_second_order(m, q, u, dt=None, *, rates=None):
         Hull displacement from the equilibrium (surge [m], heave [m], pitch [rad]).
     u : numpy.ndarray, shape (n, 3)
         TMD strokes [m].
-    dt : float, optional
-        Sample step [s], for the central differences.
-    rates : tuple of arrays, optional
-        ``(q', q'', u', u'')`` shaped as ``q`` and ``u`` [SI s-1, SI s-2]; then
-        ``Q_surge = -s''`` by the product rule,
-        ``-sum m_i (u_i'' theta + 2 u_i' theta' + u_i theta'')``.
+    rates : tuple of arrays
+        ``(q', q'', u', u'')`` shaped as ``q`` and ``u`` [SI s-1, SI s-2] (the feed pass's
+        velocity and acceleration rows).
 
     Returns
     -------
     numpy.ndarray, shape (n, 3)
         Surge force [N], heave force (0) [N], pitch moment [N m].
     """
-
-    def dd(x):
-        return np.gradient(np.gradient(x, dt), dt)
-
     q = np.asarray(q, float)
     u = np.asarray(u, float)
+    q_d, q_dd, u_d, u_dd = rates
     theta = q[:, 2] + m.equilibrium[2]
     out = np.zeros(q.shape)
-    if rates is None:
-        s, out[:, 2] = tmd_second_order_terms(m, theta, dd(q[:, 0]), dd(q[:, 2]), u)
-        out[:, 0] = -dd(s)
-        return out
-    q_d, q_dd, u_d, u_dd = rates
     _s, out[:, 2] = tmd_second_order_terms(m, theta, q_dd[:, 0], q_dd[:, 2], u)
     out[:, 0] = -(
         (u_dd @ m.m_tmd) * theta

@@ -320,39 +320,46 @@ def _system_keys(iv):
     return keys, b_all
 
 
-def _modals(m, iv, idx, cache):
-    """State matrices (len(idx), n, n) and :class:`_Modal` of the intervals ``idx`` of
-    ``iv``; the eigen-decompositions are cached in ``cache`` (for any output rows and
-    step), the missing ones decomposed together (one batched eigen-solve)."""
+def _modals(m, iv, idx, cache, state=None):
+    """The :class:`_Modal` of the intervals ``idx`` of ``iv``, cached in ``cache`` (for any
+    output rows and step); the missing ones are decomposed together (one batched
+    eigen-solve) from their state matrices ``state`` = (A (len(idx), n, n), B), built here
+    for the missing ones only if not given."""
     keys, b_all = _system_keys(iv)
-    a, b = _state_space_batch(m, iv.stiffness[idx], iv.damping[idx], b_all[idx])
     modal_keys = [("modal", keys[i]) for i in idx]
     missing = [j for j, key in enumerate(modal_keys) if key not in cache]
     if missing:
-        for j, md in zip(missing, _modal_batch(a[missing], b), strict=True):
+        if state is None:
+            sel = np.asarray(idx)[missing]
+            a, b = _state_space_batch(m, iv.stiffness[sel], iv.damping[sel], b_all[sel])
+        else:
+            a, b = state[0][missing], state[1]
+        for j, md in zip(missing, _modal_batch(a, b), strict=True):
             cache[modal_keys[j]] = md
-    return a, [cache[key] for key in modal_keys]
+    return [cache[key] for key in modal_keys]
 
 
 def fastest_mode(m, iv, cache):
     """Largest modal frequency [rad s-1] of the systems of ``iv`` (decomposed into
     ``cache``)."""
     idx = np.flatnonzero(np.asarray(iv.lengths) > 0)
-    return max(md.omega_max for md in _modals(m, iv, idx, cache)[1])
+    return max(md.omega_max for md in _modals(m, iv, idx, cache))
 
 
 def _prepare(m, iv, used, sy):
     """Cache keys of the systems (K, C, B_eq) of ``iv`` and propagators for the used ones
     missing from ``sy.cache`` (their eigen-decompositions shared through the cache with
     Systems of other output rows and steps)."""
-    systems, _b = _system_keys(iv)
+    systems, b_all = _system_keys(iv)
     keys = [(*key, tuple(sy.rows), sy.dt) for key in systems]
     new = {}
     for i, key in enumerate(keys):
         if used[i] and key not in sy.cache and key not in new:
             new[key] = i
     if new:
-        a, modals = _modals(m, iv, np.fromiter(new.values(), int), sy.cache)
+        idx = np.fromiter(new.values(), int)
+        a, b = _state_space_batch(m, iv.stiffness[idx], iv.damping[idx], b_all[idx])
+        modals = _modals(m, iv, idx, sy.cache, (a, b))
         for md in modals:
             _check_dt(md.omega_max, sy.dt, sy.case_id)
         c_out = output_matrices(m, a, sy.rows)
