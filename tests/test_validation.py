@@ -89,6 +89,29 @@ def test_a_reference_of_another_case_is_rejected(config, references):
         reference_for_case(references["SS2_light"], other, source="SS2_light.nc")
 
 
+def test_a_reference_is_matched_by_its_inputs_not_their_last_bits(config, references):
+    """The committed references hold the case on another CPU, where the synthesised
+    elevation differs in its last bits (so does the bitwise case_id); a real change of the
+    elevation or of the schedule is still refused."""
+    v = config["validation"]
+    case = validation_case(
+        "SS2_light", v, config["sea_states"], synthesis(config), tmd_mass=686000.0
+    )
+    ref = references["SS2_light"].copy(deep=True)
+    ref.attrs["case_id"] = "another-machine"
+    eta = ref["Wave1Elev_input"]
+    ref["Wave1Elev_input"] = eta * np.float32(1 + 2e-7)  # a few float32 ulps
+    assert reference_for_case(ref, case, source="x.nc") is ref
+    moved = ref.copy(deep=True)
+    moved["Wave1Elev_input"] = eta + np.float32(1e-3) * np.abs(eta).max()
+    with pytest.raises(ValueError, match="was made for case"):
+        reference_for_case(moved, case, source="x.nc")
+    stiffer = ref.copy(deep=True)
+    stiffer["stiffness"] = ref["stiffness"] * (1 + 1e-6)
+    with pytest.raises(ValueError, match="was made for case"):
+        reference_for_case(stiffer, case, source="x.nc")
+
+
 def test_std_of_every_channel_within_tolerance(table):
     sea = table[table["level"].isin(["light", "heavy"])]
     bad = sea[(sea["ratio"] - 1).abs() > sea["tolerance"]]

@@ -192,6 +192,44 @@ def compact_reference(run, case, *, step=2, start_s=0.0, cpu_s=None):
     return out
 
 
+#: Largest difference between a compact reference's float32 elevation and the case's, as a
+#: share of the case's largest |elevation| (float32 rounding is 6e-8; CPUs differ by ~1e-15).
+ELEVATION_MATCH = 1e-6
+
+
+def _holds_inputs_of(ds, case):
+    """Whether a compact reference was made for ``case``'s inputs, to float precision.
+
+    :attr:`fowtwin.engines.Case.case_id` hashes the exact bits of the synthesised elevation,
+    which differ in the last digits between machines (the CPU's SIMD paths in NumPy's FFT
+    and sums); the committed references then still hold the same case. Compared: the
+    elevation on the same time grid (to :data:`ELEVATION_MATCH`), the schedule's switch
+    instants, stiffness and damping (to 1e-9) and lock flags, and the fidelity. (bool)
+    """
+    if "Wave1Elev_input" not in ds or ds.attrs.get("fidelity") != case.fidelity:
+        return False
+    eta, ref = case.elevation, ds["Wave1Elev_input"]
+    t_ref = ds["input_time"].values
+    if t_ref.shape != eta["time"].shape or not np.allclose(
+        t_ref, eta["time"].values, rtol=0, atol=1e-9
+    ):
+        return False
+    scale = max(float(np.abs(eta.values).max()), 1e-12)
+    if np.abs(ref.values.astype(float) - eta.values).max() > ELEVATION_MATCH * scale:
+        return False
+    sched = case.schedule
+    for name in ("stiffness", "damping"):
+        if name not in ds or ds[name].shape != sched[name].shape:
+            return False
+        if not np.allclose(ds[name].values, sched[name].values, rtol=1e-9, atol=0):
+            return False
+    return np.allclose(
+        ds["schedule_time"].values, sched["time"].values, rtol=0, atol=1e-9
+    ) and np.array_equal(
+        np.asarray(ds["locked"].values, bool), np.asarray(sched["locked"].values, bool)
+    )
+
+
 def reference_for_case(ds, case, *, source, start_s=0.0, cpu_s=None):
     """The compact reference of ``case`` from a run or a committed copy (``ds``).
 
@@ -214,10 +252,12 @@ def reference_for_case(ds, case, *, source, start_s=0.0, cpu_s=None):
     Raises
     ------
     ValueError
-        If ``ds`` was made for another case (another config), or is not an OpenFAST run.
+        If ``ds`` was made for another case (another config), or is not an OpenFAST run. A
+        compact reference whose ``case_id`` differs only through the last bits of the
+        elevation (another machine) is accepted (:func:`_holds_inputs_of`).
     """
     made_for = ds.attrs.get("case_id")
-    if made_for != case.case_id:
+    if made_for != case.case_id and not _holds_inputs_of(ds, case):
         raise ValueError(
             f"{source}: this OpenFAST reference was made for case {made_for}, but the config "
             f"defines validation case {case.name!r} as {case.case_id} (validation, "
