@@ -178,6 +178,8 @@ schedule:
 runs:
   fidelity: full
   dt: 0.05                   # engine step [s]
+  jobs: test                 # test: a test's runs in one job (surrogate) | case: one job per
+                             #   run (OpenFAST, SLURM; checked against the engine)
 
 # --- Validation of the surrogate against OpenFAST (issue #12) -----------------------------
 validation:

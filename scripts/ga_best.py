@@ -1,8 +1,7 @@
-"""Snakemake script: results/ga/{problem}/best.nc from the last checkpoint, and its figure."""
+"""Snakemake script: results/ga/{problem}/best.nc from the last checkpoint of a step chain."""
 
 from fowtwin.ga import write_best
 from fowtwin.logs import script_logger
-from fowtwin.plots.ga import plot_ga_convergence
 
 script_logger(snakemake.log[0])
 write_best(
@@ -10,4 +9,3 @@ write_best(
     snakemake.output.best,
     provenance=snakemake.params.provenance,
 )
-plot_ga_convergence(snakemake.output.best, snakemake.output.figure)

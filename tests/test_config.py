@@ -1,5 +1,6 @@
 """Config validation: schema + cross-field checks reject bad input, naming the key."""
 
+import re
 import subprocess
 import sys
 
@@ -169,6 +170,44 @@ def test_lookup_scatter_mode_with_openfast_passes_the_mode_check(base_config):
     base_config["lookup"]["ga"]["mode"] = "batch"
     base_config["engine"]["name"] = "surrogate"
     assert not list(_check_lookup_mode(base_config))
+
+
+def test_runs_in_one_job_per_test_need_a_batch_engine(base_config):
+    from fowtwin.config import _check_runs_jobs
+    from fowtwin.workflow import runs_per_test, simulated_case_pattern
+
+    base_config["engine"]["name"] = "openfast"
+    base_config["lookup"]["ga"]["mode"] = "scatter"
+    base_config["runs"]["jobs"] = "test"
+    with pytest.raises(ConfigError, match="runs.jobs.*'test'.*'case'"):
+        validate_config(base_config)
+    base_config["runs"]["jobs"] = "case"
+    assert not list(_check_runs_jobs(base_config))
+    assert runs_per_test(base_config, "openfast") is False
+    base_config["runs"]["jobs"] = "test"
+    assert runs_per_test(base_config, "surrogate") is True
+    with pytest.raises(ConfigError, match="runs.jobs"):  # engine.name: auto -> openfast
+        runs_per_test(base_config, "openfast")
+    # the per-case rule leaves the study's runs to the per-test rule, and only those
+    pattern = simulated_case_pattern(["pssc", "locked"], ["storm"], per_test=True)
+    rule = re.compile(rf"results/runs/(?P<case>{pattern})\.nc$")
+    taken = {
+        n: bool(rule.match(f"results/runs/{n}.nc"))
+        for n in (
+            "pssc_storm",
+            "locked_storm",
+            "pssc_storm.v2",
+            "SS1_light",
+            "pssc_gradual",
+        )
+    }
+    assert taken == {
+        "pssc_storm": False,
+        "locked_storm": False,
+        "pssc_storm.v2": True,
+        "SS1_light": True,
+        "pssc_gradual": True,
+    }
 
 
 def test_config_and_sweeps_import_without_a_circle():

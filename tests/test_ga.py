@@ -141,6 +141,55 @@ def test_run_checkpoint_step_chain_is_independent_of_gens_per_step(tmp_path):
     assert len(set(files.values())) == 1
 
 
+def test_one_job_chain_writes_the_step_chains_files(tmp_path):
+    """run_chain (one job) = the chain of run_checkpoint_step jobs + write_best, byte for
+    byte, and it refuses a chain that does not span the problem."""
+
+    def factory(inputs, *, shift):
+        return lambda x: shifted_sphere(x - shift)
+
+    spec = {
+        "genes": {"x": [-5, 5], "y": [-5, 5], "z": [100, 3600]},
+        "population": 8,
+        "generations": 5,
+        "seed": 4,
+        "gens_per_step": 2,
+    }
+    kw = {"name": "c", "evaluator": factory, "evaluator_options": {"shift": 0.2}}
+    chain = fw.chain_generations(5, 2)
+    for g in chain:
+        prev = fw.previous_generation(g, 2)
+        ga.run_checkpoint_step(
+            problem=spec,
+            generation=g,
+            checkpoint=None if prev is None else tmp_path / f"step_{prev:03d}.nc",
+            output=tmp_path / f"step_{g:03d}.nc",
+            provenance={"p": 1},
+            **kw,
+        )
+    ga.write_best(
+        tmp_path / "step_005.nc", tmp_path / "step_best.nc", provenance={"p": 1}
+    )
+    state = ga.run_chain(
+        problem=spec,
+        checkpoints={g: tmp_path / f"one_{g:03d}.nc" for g in chain},
+        best=tmp_path / "one_best.nc",
+        provenance={"p": 1},
+        **kw,
+    )
+    assert state.generation == 5
+    for g in chain:
+        assert _sha(tmp_path / f"one_{g:03d}.nc") == _sha(tmp_path / f"step_{g:03d}.nc")
+    assert _sha(tmp_path / "one_best.nc") == _sha(tmp_path / "step_best.nc")
+    with pytest.raises(ValueError, match="must run from generation 0 to 5"):
+        ga.run_chain(
+            problem=spec,
+            checkpoints={0: tmp_path / "x0.nc", 4: tmp_path / "x4.nc"},
+            best=tmp_path / "x.nc",
+            **kw,
+        )
+
+
 def test_ask_tell_scatter_gather_equals_batch():
     problem = _problem(generations=4)
     batch = ga.advance(ga.initialize(problem, shifted_sphere), shifted_sphere, until=4)
@@ -298,6 +347,25 @@ def test_chain_generations_and_previous():
         "train": "t.nc",
         "ask": "results/ga/s/gen001_ask.nc",
     }
+
+
+def test_one_job_problems_and_their_rule_patterns():
+    problems = {
+        "one": _spec("one", {"generations": 4, "gens_per_step": 4}, "batch", {}),
+        "steps": _spec("steps", {"generations": 4, "gens_per_step": 2}, "batch", {}),
+        "scat": _spec("scat", {"generations": 1, "population": 2}, "scatter", {}),
+    }
+    assert fw.one_job_problems(problems) == ["one"]
+    assert fw.problem_pattern(problems, one_job=True) == "one"
+    assert fw.problem_pattern(problems, one_job=False) == "scat|steps"
+    assert fw.problem_pattern({}, one_job=True) == "(?!)"
+    assert fw.chain_outputs(problems, "one") == {
+        "checkpoints": ["results/ga/one/gen000.nc", "results/ga/one/gen004.nc"],
+        "generations": [0, 4],
+        "best": "results/ga/one/best.nc",
+    }
+    with pytest.raises(ValueError, match="'steps' is not one job"):
+        fw.chain_outputs(problems, "steps")
 
 
 def test_resolve_evaluator():

@@ -350,6 +350,9 @@ def test_config_rejects_openfast_without_executable(base_config, tmp_path, monke
         "openfast": {"executable": str(_fake(tmp_path))},
     }
     base_config["lookup"]["ga"]["mode"] = "scatter"  # batch needs the surrogate
+    with pytest.raises(ConfigError, match=r"config key 'runs.jobs': bad value 'test'"):
+        validate_config(base_config)  # a test's runs in one job need the surrogate too
+    base_config["runs"]["jobs"] = "case"
     cfg = validate_config(base_config)
     assert cfg["engine"]["openfast"]["timeout_s"] > 0
     base_config["engine"] = {"name": "auto"}
@@ -374,6 +377,7 @@ def test_simulate_case_rule_runs_a_case_file(tmp_path):
     extra.write_text(
         f"engine:\n  name: openfast\n  openfast:\n    executable: {exe}\n"
         "lookup:\n  ga:\n    mode: scatter\n"
+        "runs:\n  jobs: case\n"
     )
     run_snakemake(
         wd,

@@ -396,7 +396,25 @@ def _check_lookup_mode(config):
         )
 
 
+def _check_runs_jobs(config):
+    """runs.jobs: test (a test's runs in one job) is meant for an engine of cheap runs."""
+    from fowtwin.workflow.problems import BATCH_ENGINES
+
+    name = config.get("engine", {}).get("name", "surrogate")
+    if config.get("runs", {}).get("jobs", "case") == "test" and name not in (
+        *BATCH_ENGINES,
+        "auto",
+    ):
+        yield (
+            f"config key 'runs.jobs': bad value 'test': with engine.name {name!r} every "
+            f"controller of a test would run one after another in one job; allowed with "
+            f"{name!r}: 'case' (one job per run, parallel under SLURM), or set engine.name "
+            f"to one of {list(BATCH_ENGINES)}"
+        )
+
+
 CHECKS.append(_check_lookup_mode)
+CHECKS.append(_check_runs_jobs)
 CHECKS.append(_check_sweeps)
 
 

@@ -868,6 +868,14 @@ properties:
         maximum: 1
         default: 0.05
         description: engine time step (surrogate) and output step of the runs [s]
+      jobs:
+        enum: [case, test]
+        default: case
+        description: >
+          jobs of the study's runs: case = one job per run (any engine; parallel under
+          SLURM); test = every controller of one test in one job, the cases simulated one
+          after another (cheap runs: needs an engine of fowtwin.workflow.BATCH_ENGINES,
+          the surrogate)
 
   validation:
     type: object

@@ -58,6 +58,7 @@ def openfast_config(path, exe, timeout_s=4.0):
         f"    executable: {json.dumps(str(exe))}\n"
         f"    timeout_s: {timeout_s}\n    retries: 0\n"
         "lookup:\n  ga:\n    mode: scatter\n"  # batch needs the surrogate (config check)
+        "runs:\n  jobs: case\n"  # so do a test's runs in one job
     )
     return path
 

@@ -66,6 +66,7 @@ def test_spaces_and_quotes_in_work_deck_and_executable_paths(tmp_path):
         f"  deck_dir: {json.dumps(str(deck))}\n"
         f"  openfast:\n    executable: {json.dumps(str(exe))}\n    retries: 0\n"
         "lookup:\n  ga:\n    mode: scatter\n"
+        "runs:\n  jobs: case\n"
     )
     targets = ["results/waves/test_storm.nc", "results/runs/demo.nc"]
     run_snakemake(wd, "--configfile", str(TINY), str(extra), "--cores", "2", *targets)

@@ -61,5 +61,6 @@ def test_openfast_timeout_leaves_the_surrogate_model(smoke_workdir, tmp_path):
 def test_new_wave_seed_leaves_the_lookup_ga_chains(smoke_workdir, tmp_path):
     jobs = _would_run(smoke_workdir, tmp_path, {"waves": {"seeds": [1, 2, 3]}})
     assert jobs.get("synthesize_wave_train") == 1, jobs  # only the new seed's trains
-    for rule in ("ga_step", "ga_best", "lookup_table", "tmd_schedule", "simulate_case"):
+    for rule in ("lookup_table", "tmd_schedule", "simulate_case"):
         assert rule not in jobs, jobs
+    assert not [rule for rule in jobs if rule.startswith("ga_")], jobs

@@ -4,6 +4,8 @@
 import fowtwin.workflow as fw
 
 CONTROLLERS = fw.controllers(config)
+# the controllers that follow a sea-state detector (their schedules read its detection)
+DETECTORS = [c for c in CONTROLLERS if fw.is_detector(c)]
 TESTS = fw.tests(config)
 SEA_STATES = list(config["sea_states"])
 GA_SCHEMES = fw.ga_schemes(config)
@@ -21,6 +23,8 @@ SYNTHESIS_KEYS = [f"waves.{k}" for k in fw.SYNTHESIS_KEYS]
 ENGINE = fw.resolved_engine(config)
 ENGINE_INPUTS = fw.engine_inputs(ENGINE)
 RUN_SETTINGS = fw.engine_settings(config, ENGINE)
+# runs.jobs: test -> the study's runs of one test are one job (runs.smk)
+RUNS_PER_TEST = fw.runs_per_test(config, ENGINE)
 # GA problem name -> fowtwin.workflow.GAProblemSpec (detection and lookup; rules in ga.smk).
 GA_PROBLEMS = fw.ga_problems(config, engine=ENGINE)
 

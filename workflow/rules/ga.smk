@@ -1,14 +1,43 @@
 # Generic GA stage (fowtwin.ga, fowtwin.workflow.ga): GA_PROBLEMS (common.smk) maps a problem
 # name to its fowtwin.workflow.GAProblemSpec; these rules build results/ga/{problem}/gen{g}.nc
 # -> best.nc and its convergence figure for every problem, with no stage-specific rules.
-# batch: ga_step advances gens_per_step generations per job. scatter: per generation g,
-# ga_ask proposes the children (gen{g}_ask.nc), ga_evaluate_individual evaluates one child
-# per job (gen{g}/ind{i}.nc) and ga_step gathers them into gen{g}.nc.
+# batch: ga_step advances gens_per_step generations per job; a chain of one step (the
+# surrogate's usual case) is one ga_chain_{problem} job instead (checkpoints and best.nc).
+# scatter: per generation g, ga_ask proposes the children (gen{g}_ask.nc),
+# ga_evaluate_individual evaluates one child per job (gen{g}/ind{i}.nc) and ga_step gathers
+# them into gen{g}.nc. ga_figures plots every problem's convergence in one job.
 
 
 localrules:
     ga_ask,
     ga_best,
+    ga_figures,
+
+
+# One rule per one-job chain: its checkpoint names depend on the problem's generations, and a
+# rule's outputs must share their wildcards.
+for _name in fw.one_job_problems(GA_PROBLEMS):
+    _spec, _files = GA_PROBLEMS[_name], fw.chain_outputs(GA_PROBLEMS, _name)
+
+    rule:
+        name:
+            f"ga_chain_{_name}"
+        input:
+            **_spec.inputs,
+        output:
+            checkpoints=_files["checkpoints"],
+            best=_files["best"],
+        log:
+            f"logs/ga/ga_chain/{_name}.log",
+        params:
+            name=_name,
+            problem=_spec.settings,
+            evaluator=_spec.evaluator,
+            options=_spec.options,
+            generations=_files["generations"],
+            provenance=_spec.provenance,
+        script:
+            "../../scripts/ga_chain.py"
 
 
 rule ga_step:
@@ -18,6 +47,8 @@ rule ga_step:
         checkpoint="results/ga/{problem}/gen{g}.nc",
     log:
         "logs/ga/ga_step/{problem}/gen{g}.log",
+    wildcard_constraints:
+        problem=fw.problem_pattern(GA_PROBLEMS, one_job=False),
     params:
         name=lambda w: w.problem,
         mode=lambda w: GA_PROBLEMS[w.problem].mode,
@@ -65,20 +96,32 @@ rule ga_evaluate_individual:
         "../../scripts/ga_individual.py"
 
 
-# best.nc and its convergence figure in one (local) job.
 rule ga_best:
     input:
         checkpoint=lambda w: fw.final_checkpoint(GA_PROBLEMS, w.problem),
     output:
         best="results/ga/{problem}/best.nc",
-        figure=report(
-            "results/figures/ga_{problem}.png",
-            caption="../report/ga.rst",
-            category="GA convergence",
-        ),
     log:
         "logs/ga/ga_best/{problem}.log",
+    wildcard_constraints:
+        problem=fw.problem_pattern(GA_PROBLEMS, one_job=False),
     params:
         provenance=lambda w: GA_PROBLEMS[w.problem].provenance,
     script:
         "../../scripts/ga_best.py"
+
+
+rule ga_figures:
+    input:
+        best=expand("results/ga/{problem}/best.nc", problem=sorted(GA_PROBLEMS)),
+    output:
+        figures=[
+            report(path, caption="../report/ga.rst", category="GA convergence")
+            for path in expand(
+                "results/figures/ga_{problem}.png", problem=sorted(GA_PROBLEMS)
+            )
+        ],
+    log:
+        "logs/ga/ga_figures.log",
+    script:
+        "../../scripts/ga_figures.py"

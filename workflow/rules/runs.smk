@@ -3,6 +3,8 @@
 # (fowtwin.engines.case_to_dataset) and depending on results/runs/{case}.nc. OpenFAST case
 # folders live under results/runs/openfast/{case_id}/ (finished ones are reused).
 # ENGINE, ENGINE_INPUTS (its files) and RUN_SETTINGS (its get_engine settings) are set in common.smk.
+# runs.jobs: test (RUNS_PER_TEST, the surrogate's cheap runs) writes the study's runs of one
+# test in one simulate_test job; simulate_case then takes every other case.
 
 
 localrules:
@@ -18,7 +20,7 @@ rule simulate_case:
     log:
         "logs/runs/simulate_case/{case}.log",
     wildcard_constraints:
-        case=r"[A-Za-z0-9][A-Za-z0-9_.-]*",
+        case=fw.simulated_case_pattern(CONTROLLERS, TESTS, per_test=RUNS_PER_TEST),
     retries: fw.run_retries(config, ENGINE)
     threads: 1
     resources:
@@ -31,6 +33,29 @@ rule simulate_case:
         provenance=prov(engine=ENGINE, settings=RUN_SETTINGS),
     script:
         "../../scripts/simulate_case.py"
+
+
+if RUNS_PER_TEST:
+
+    rule simulate_test:
+        input:
+            **ENGINE_INPUTS,
+            cases=expand(
+                "results/cases/{controller}_{{test}}.nc", controller=CONTROLLERS
+            ),
+        output:
+            runs=expand("results/runs/{controller}_{{test}}.nc", controller=CONTROLLERS),
+        log:
+            "logs/runs/simulate_test/{test}.log",
+        threads: 1
+        resources:
+            mem_mb=4000,
+        params:
+            engine=ENGINE,
+            settings=RUN_SETTINGS,
+            provenance=prov(engine=ENGINE, settings=RUN_SETTINGS),
+        script:
+            "../../scripts/simulate_test.py"
 
 
 # The runs of the study: every controller of the schedule stage on every test (the schedule

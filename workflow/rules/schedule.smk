@@ -7,32 +7,37 @@ localrules:
     schedule,
 
 
-# The schedule of one controller on one test and its engine case file in one job.
+# The schedules of every controller on one test and their engine case files in one job.
 rule tmd_schedule:
     input:
         test="results/waves/test_{test}.nc",
         lookup="results/lookup/lookup.nc",
-        detection=lambda w: (
-            [f"results/detection/{w.controller}_{w.test}.nc"]
-            if fw.is_detector(w.controller)
-            else []
+        detections=expand(
+            "results/detection/{controller}_{{test}}.nc", controller=DETECTORS
         ),
         calibration=list(fw.calibration_inputs(config).values()),
     output:
-        schedule="results/schedules/{controller}_{test}.nc",
-        case="results/cases/{controller}_{test}.nc",
+        schedules=expand(
+            "results/schedules/{controller}_{{test}}.nc", controller=CONTROLLERS
+        ),
+        cases=expand("results/cases/{controller}_{{test}}.nc", controller=CONTROLLERS),
     log:
-        "logs/schedule/tmd_schedule/{controller}_{test}.log",
+        "logs/schedule/tmd_schedule/{test}.log",
     params:
-        controller=lambda w: w.controller,
+        controllers=CONTROLLERS,
+        detectors=DETECTORS,
         mass=config["tmd"]["mass"],
         passive_sea_state=config["schedule"]["passive_sea_state"],
-        run=config["runs"],
+        run={k: config["runs"][k] for k in ("fidelity", "dt")},
         provenance=prov(
-            "tmd.mass", "schedule.passive_sea_state", "schedule.calibration", "runs"
+            "tmd.mass",
+            "schedule.passive_sea_state",
+            "schedule.calibration",
+            "runs.fidelity",
+            "runs.dt",
         ),
     script:
-        "../../scripts/schedule_controller.py"
+        "../../scripts/schedule_test.py"
 
 
 rule fig09_kc_schedule:

@@ -7,8 +7,9 @@ An evaluator may carry a ``provenance`` mapping (e.g. ``engine``, ``engine_versi
 simulation engine it runs); the steps add it to the attributes of the files they write, and
 ``best.nc`` inherits them from the last checkpoint.
 
-batch mode: :func:`run_checkpoint_step` advances ``gens_per_step`` generations per job.
-scatter mode: per generation :func:`run_ask_step` proposes the children,
+batch mode: :func:`run_checkpoint_step` advances ``gens_per_step`` generations per job, or
+:func:`run_chain` runs a problem's whole chain in one job (its checkpoints and ``best.nc``, the
+same files as the chain of step jobs). scatter mode: per generation :func:`run_ask_step` proposes the children,
 :func:`run_individual_step` evaluates one child per job and :func:`run_tell_step` gathers
 them. :func:`run_step` is the checkpoint job of either mode.
 
@@ -54,6 +55,7 @@ __all__ = [
     "ENGINE_ATTRS",
     "resolve_evaluator",
     "run_ask_step",
+    "run_chain",
     "run_checkpoint_step",
     "run_individual_step",
     "run_step",
@@ -163,6 +165,67 @@ def run_checkpoint_step(
         state = load_checkpoint(Path(checkpoint), problem)
     state = advance(state, evaluate, until=int(generation))
     save_checkpoint(state, output, provenance={**(provenance or {}), **attrs})
+    return state
+
+
+def run_chain(
+    *,
+    problem: Mapping | Problem,
+    name: str,
+    evaluator: str | Callable,
+    checkpoints: Mapping,
+    best,
+    evaluator_inputs: Mapping | None = None,
+    evaluator_options: Mapping | None = None,
+    provenance=None,
+):
+    """A whole batch-mode GA in one job: every checkpoint of its chain, then ``best.nc``.
+
+    The files are those of the chain of :func:`run_checkpoint_step` jobs followed by
+    :func:`write_best`: each step continues from the checkpoint just written (read back, as a
+    step job would), only the evaluator is built once.
+
+    Parameters
+    ----------
+    problem, name, evaluator, evaluator_inputs, evaluator_options, provenance
+        See :func:`run_checkpoint_step`.
+    checkpoints : Mapping
+        Generation (int) -> checkpoint path, for every checkpoint of the chain (generation 0
+        and the last one included; :func:`fowtwin.workflow.ga.chain_generations`).
+    best : path-like
+        ``best.nc`` to write.
+
+    Returns
+    -------
+    GAState
+        The last generation's state.
+
+    Raises
+    ------
+    ValueError
+        If the chain does not start at generation 0 or does not end at the problem's last
+        generation.
+    """
+    problem = _problem(problem, name)
+    chain = sorted((int(g), path) for g, path in dict(checkpoints).items())
+    if not chain or chain[0][0] != 0 or chain[-1][0] != problem.generations:
+        raise ValueError(
+            f"GA problem {name!r}: the checkpoints {[g for g, _ in chain]} must run from "
+            f"generation 0 to {problem.generations}"
+        )
+    evaluate, attrs = _factory_evaluator(evaluator, evaluator_inputs, evaluator_options)
+    attrs = {**(provenance or {}), **attrs}
+    previous = None
+    for generation, path in chain:
+        if previous is None:
+            state = initialize(problem, evaluate)
+        else:
+            state = load_checkpoint(Path(previous), problem)
+            state = advance(state, evaluate, until=generation)
+        save_checkpoint(state, path, provenance=attrs)
+        logger.info("%s: generation %d written to %s", name, generation, path)
+        previous = path
+    write_best(previous, best, provenance=provenance)
     return state
 
 

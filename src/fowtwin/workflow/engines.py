@@ -9,6 +9,7 @@ relative to the work dir), so no rule or caller branches on the engine name.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 
 __all__ = [
@@ -18,6 +19,9 @@ __all__ = [
     "engine_settings",
     "resolved_engine",
     "run_retries",
+    "runs_per_test",
+    "simulate_cases",
+    "simulated_case_pattern",
     "stroke_limit",
     "surrogate_engine_attrs",
 ]
@@ -118,6 +122,89 @@ _RETRIES = {
     "surrogate": lambda config: 0,
     "openfast": lambda config: int(config["engine"]["openfast"]["retries"]),
 }
+
+
+def runs_per_test(config: Mapping, engine: str):
+    """Whether the study's runs of one test are one job (``runs.jobs: test``). (bool)
+
+    Raises
+    ------
+    fowtwin.errors.ConfigError
+        For ``runs.jobs: test`` on an engine outside ``BATCH_ENGINES`` (the config check
+        rejects ``engine.name: openfast``; this catches ``auto`` resolving to OpenFAST).
+    """
+    from fowtwin.errors import ConfigError
+    from fowtwin.workflow.problems import BATCH_ENGINES
+
+    if config["runs"].get("jobs", "case") != "test":
+        return False
+    if engine not in BATCH_ENGINES:
+        raise ConfigError(
+            f"config key 'runs.jobs': bad value 'test': the {engine!r} engine (engine.name: "
+            f"{config['engine']['name']}) would run every controller of a test one after "
+            f"another in one job; set runs.jobs: case, or an engine of {list(BATCH_ENGINES)}"
+        )
+    return True
+
+
+def simulate_cases(cases, runs, *, engine, settings, files, provenance=None):
+    """Workflow entry of the runs: simulate case files one after another, write each run.
+
+    Parameters
+    ----------
+    cases, runs : sequence of path-like
+        ``results/cases/{case}.nc`` to read and ``results/runs/{case}.nc`` to write, in the
+        same order.
+    engine : str
+        Engine name (:func:`resolved_engine`).
+    settings : Mapping
+        :func:`engine_settings`.
+    files : Mapping
+        The engine's file inputs (:data:`ENGINE_INPUTS`, e.g. the surrogate's ``model``).
+    provenance : Mapping, optional
+        Attributes of the written runs.
+
+    Returns
+    -------
+    list of str
+        The case names simulated.
+    """
+    from fowtwin.engines import case_from_dataset, get_engine
+    from fowtwin.io import read_dataset, write_dataset
+
+    sim = get_engine(engine, **dict(settings), **dict(files))
+    names = []
+    for case_path, run_path in zip(cases, runs, strict=True):
+        case = case_from_dataset(read_dataset(case_path))
+        write_dataset(sim.simulate(case), run_path, provenance=provenance)
+        names.append(case.name)
+    return names
+
+
+def simulated_case_pattern(controllers, tests, *, per_test, suffix=".nc"):
+    """Regex of the ``{case}`` wildcard of the per-case rule ``results/runs/{case}.nc``.
+
+    Any case name, except (``per_test``) the study's ``{controller}_{test}`` runs, which the
+    per-test rule writes, so that no two rules can write the same run. Case names may hold
+    dots, so the exclusion looks past the name at the path's ``suffix``.
+
+    Parameters
+    ----------
+    controllers, tests : sequence of str
+    per_test : bool
+        :func:`runs_per_test`.
+    suffix : str
+        What follows ``{case}`` in the rule's output path (the end of the path).
+
+    Returns
+    -------
+    str
+    """
+    name = r"[A-Za-z0-9][A-Za-z0-9_.-]*"
+    if not per_test or not controllers or not tests:
+        return name
+    study = "(?:{})_(?:{})".format("|".join(controllers), "|".join(tests))
+    return rf"(?!{study}{re.escape(suffix)}$){name}"
 
 
 def run_retries(config: Mapping, engine: str):

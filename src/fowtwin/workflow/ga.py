@@ -3,8 +3,10 @@
 A GA problem of the workflow is a :class:`GAProblemSpec` (built by
 :func:`fowtwin.workflow.problems.ga_problems`); the generic rules of
 ``workflow/rules/ga.smk`` build ``results/ga/{problem}/gen{g:03d}.nc`` -> ``best.nc`` for
-every spec. batch mode: a ``ga_step`` job advances ``gens_per_step`` generations. scatter
-mode: per generation g, ``ga_ask`` proposes the children (``gen{g}_ask.nc``),
+every spec. batch mode: a ``ga_step`` job advances ``gens_per_step`` generations, and a
+``ga_best`` job writes ``best.nc``; a chain of one step (``gens_per_step >= generations``, the
+surrogate's usual case) is instead one ``ga_chain_{problem}`` job that writes its checkpoints
+and ``best.nc`` (:attr:`GAProblemSpec.one_job`, :func:`chain_outputs`). scatter mode: per generation g, ``ga_ask`` proposes the children (``gen{g}_ask.nc``),
 ``ga_evaluate_individual`` evaluates one child per job (``gen{g}/ind{i}.nc``) and
 ``ga_step`` gathers them into ``gen{g}.nc``.
 """
@@ -22,11 +24,14 @@ __all__ = [
     "ask_inputs",
     "ask_path",
     "chain_generations",
+    "chain_outputs",
     "checkpoint_path",
     "final_checkpoint",
     "individual_inputs",
     "individual_path",
+    "one_job_problems",
     "previous_generation",
+    "problem_pattern",
     "step_inputs",
 ]
 
@@ -95,6 +100,11 @@ class GAProblemSpec:
     def gens_per_step(self):
         """Generations per batch-mode job. (int)"""
         return int(self.settings.get("gens_per_step", DEFAULT_GENS_PER_STEP))
+
+    @property
+    def one_job(self):
+        """Whether the whole chain is one job: batch mode with a single step. (bool)"""
+        return self.mode == "batch" and self.gens_per_step >= self.generations
 
 
 def chain_generations(generations, gens_per_step):
@@ -208,6 +218,59 @@ def individual_path(problem, generation, index, *, root="results/ga"):
 def final_checkpoint(problems, name, *, root="results/ga"):
     """Path of the last checkpoint of a problem (input of ``best.nc``). (str)"""
     return checkpoint_path(name, _spec(problems, name).generations, root=root)
+
+
+def one_job_problems(problems):
+    """Names of the problems whose chain is one job (:attr:`GAProblemSpec.one_job`), sorted.
+    (list of str)"""
+    return sorted(name for name, spec in problems.items() if spec.one_job)
+
+
+def problem_pattern(problems, *, one_job):
+    """A regex matching exactly the problems whose chain is (or is not) one job. (str)
+
+    The generic ``ga_step`` and ``ga_best`` rules take the others, so that no two rules can
+    write the same checkpoint.
+    """
+    names = sorted(n for n, spec in problems.items() if spec.one_job == bool(one_job))
+    return "|".join(names) or "(?!)"
+
+
+def chain_outputs(problems, name, *, root="results/ga"):
+    """Files of a one-job chain: its checkpoints (in generation order) and ``best.nc``.
+
+    Parameters
+    ----------
+    problems : Mapping
+        Problem name -> :class:`GAProblemSpec`.
+    name : str
+        Problem name.
+    root : str
+        Folder of the checkpoint chains.
+
+    Returns
+    -------
+    dict
+        ``checkpoints`` (list of str), ``generations`` (list of int, the same order) and
+        ``best`` (str).
+
+    Raises
+    ------
+    ValueError
+        If the problem's chain is not one job.
+    """
+    spec = _spec(problems, name)
+    if not spec.one_job:
+        raise ValueError(
+            f"GA problem {name!r} is not one job (mode {spec.mode!r}, {spec.generations} "
+            f"generations, gens_per_step {spec.gens_per_step})"
+        )
+    gens = chain_generations(spec.generations, spec.gens_per_step)
+    return {
+        "checkpoints": [checkpoint_path(name, g, root=root) for g in gens],
+        "generations": gens,
+        "best": f"{root}/{name}/best.nc",
+    }
 
 
 def _spec(problems, name):
