@@ -61,6 +61,7 @@ rule characterization_tmd_sid:
         provenance="results/tables/table5_tmd_calibration.provenance.yaml",
     log:
         "logs/characterization/characterization_tmd_sid.log",
+    priority: 5
     params:
         sid=config["characterization"]["tmd_sid"],
         provenance=prov("characterization.tmd_sid", engine="surrogate"),

@@ -28,6 +28,7 @@ rule detect_sea_state:
         ),
     log:
         "logs/detection/detect_sea_state/{test}.log",
+    priority: 5
     params:
         schemes=DETECTION_SCHEMES,
         ga_schemes=GA_SCHEMES,

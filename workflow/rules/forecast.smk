@@ -17,6 +17,7 @@ rule probe_record:
         probe="results/waves/probes/{test}.nc",
     log:
         "logs/forecast/probe_record/{test}.log",
+    priority: 5
     params:
         spec=lambda w: config["tests"][w.test],
         sea_states=config["sea_states"],
@@ -40,6 +41,7 @@ rule forecast_record:
         forecast="results/forecast/{test}.nc",
     log:
         "logs/forecast/forecast_record/{test}.log",
+    priority: 5
     params:
         spec=lambda w: config["tests"][w.test],
         sea_states=config["sea_states"],

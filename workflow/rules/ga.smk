@@ -29,6 +29,7 @@ for _name in fw.one_job_problems(GA_PROBLEMS):
             best=_files["best"],
         log:
             f"logs/ga/ga_chain/{_name}.log",
+        priority: 5
         params:
             name=_name,
             problem=_spec.settings,
@@ -49,6 +50,7 @@ rule ga_step:
         "logs/ga/ga_step/{problem}/gen{g}.log",
     wildcard_constraints:
         problem=fw.problem_pattern(GA_PROBLEMS, one_job=False),
+    priority: 5
     params:
         name=lambda w: w.problem,
         mode=lambda w: GA_PROBLEMS[w.problem].mode,

@@ -37,6 +37,7 @@ rule lookup_table:
         ),
     log:
         "logs/lookup/lookup_table.log",
+    priority: 5
     params:
         sea_states=SEA_STATES,
         mass=config["tmd"]["mass"],

@@ -23,6 +23,7 @@ rule postpro_responses:
         provenance="results/tables/table7_weighted_{test}.provenance.yaml",
     log:
         "logs/postpro/postpro_responses/{test}.log",
+    priority: 5
     params:
         controllers=CONTROLLERS,
         dofs=config["postpro"]["dofs"],
@@ -88,6 +89,7 @@ rule postpro_outputs:
         ),
     log:
         "logs/postpro/postpro_outputs.log",
+    priority: 5
     params:
         window=config["postpro"]["steepness_window"],
         provenance=prov("postpro.steepness_window"),

@@ -21,6 +21,7 @@ rule simulate_case:
         "logs/runs/simulate_case/{case}.log",
     wildcard_constraints:
         case=fw.simulated_case_pattern(CONTROLLERS, TESTS, per_test=RUNS_PER_TEST),
+    priority: 5
     retries: fw.run_retries(config, ENGINE)
     threads: 1
     resources:
@@ -47,6 +48,7 @@ if RUNS_PER_TEST:
             runs=expand("results/runs/{controller}_{{test}}.nc", controller=CONTROLLERS),
         log:
             "logs/runs/simulate_test/{test}.log",
+        priority: 5
         threads: 1
         resources:
             mem_mb=4000,

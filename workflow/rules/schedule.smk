@@ -23,6 +23,7 @@ rule tmd_schedule:
         cases=expand("results/cases/{controller}_{{test}}.nc", controller=CONTROLLERS),
     log:
         "logs/schedule/tmd_schedule/{test}.log",
+    priority: 5
     params:
         controllers=CONTROLLERS,
         detectors=DETECTORS,

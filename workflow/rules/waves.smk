@@ -37,6 +37,7 @@ rule synthesize_wave_train:
         ),
     log:
         "logs/waves/synthesize_wave_train/seed{seed}.log",
+    priority: 5
     params:
         sea_states=config["sea_states"],
         durations=config["waves"]["durations"],
@@ -87,6 +88,7 @@ rule test_train:
         test="results/waves/test_{test}.nc",
     log:
         "logs/waves/test_train/{test}.log",
+    priority: 5
     params:
         test=lambda w: config["tests"][w.test],
         sea_states=config["sea_states"],

@@ -211,9 +211,9 @@ def identify_mooring_dynamics(
         Wave-frequency hull motion superposed on every run, ``q_b(t) = Re sum_k A_k
         exp(i w_k t)`` (frequencies [rad s-1], complex amplitudes [m, m, rad]): the
         identification then gives the line damping *in waves*, where the line drag sees the
-        wave-frequency fairlead motion too (:func:`wave_line_damping`). The background is
-        uncorrelated with the harmonic forcing, so the fit still isolates the response at
-        the forcing frequency.
+        wave-frequency fairlead motion too (:func:`fowtwin.model.lines.wave_line_damping`).
+        The background is uncorrelated with the harmonic forcing, so the fit still isolates
+        the response at the forcing frequency.
     dofs : sequence of int
         Hull DOFs forced (0 surge, 1 heave, 2 pitch); the columns of the others are zero.
 
@@ -262,20 +262,7 @@ def identify_mooring_dynamics(
         for j in dofs:
             w = 2 * np.pi / float(periods[j])
             amp = float(amplitudes[j])
-            t = np.arange(0.0, (cycles + 1) * float(periods[j]) + dt / 2, dt)
-            ramp = np.where(
-                t < periods[j], 0.5 * (1 - np.cos(np.pi * t / periods[j])), 1.0
-            )
-            dramp = np.where(
-                t < periods[j],
-                0.5 * np.pi / periods[j] * np.sin(np.pi * t / periods[j]),
-                0.0,
-            )
-            s, c = np.sin(w * t), np.cos(w * t)
-            q = np.tile(np.asarray(q0, float), (t.size, 1))
-            v = np.zeros((t.size, 3))
-            q[:, j] += amp * ramp * s
-            v[:, j] = amp * (ramp * w * c + dramp * s)
+            t, q, v, s, c = _harmonic_motion(q0, j, periods[j], amp, cycles, dt)
             force = _run_moordyn(moordyn, inp, fair, q + bg_q(t), v + bg_v(t), t, dt)
             if background is not None:
                 # the background alone on the same grid, subtracted: what remains is the
@@ -351,7 +338,7 @@ def fairlead_velocity_rms(fairleads, covariance):
 
     ``s^2 = (1/n) sum_i trace(J_i Sigma_v J_i^T)`` with ``J_i`` of :func:`fairlead_jacobian`.
     It is the velocity scale of the line drag's linearisation in waves (see
-    :func:`wave_line_damping`).
+    :func:`fowtwin.model.lines.wave_line_damping`).
 
     Parameters
     ----------
@@ -368,6 +355,33 @@ def fairlead_velocity_rms(fairleads, covariance):
     jac = fairlead_jacobian(fairleads)
     var = np.einsum("fad,...de,fae->...", jac, np.asarray(covariance), jac)
     return np.sqrt(np.maximum(var, 0.0) / jac.shape[0])
+
+
+def _harmonic_motion(q0, j, period, amp, cycles, dt):
+    """Pose and velocity of a ramped harmonic forcing of DOF ``j`` about ``q0``.
+
+    One cosine-ramped cycle, then ``cycles`` full ones: ``q_j = q0_j + A r(t) sin(w t)``.
+
+    Returns
+    -------
+    tuple
+        ``t`` (n,) [s], ``q`` and ``v`` (n, 3) [m, m, rad / per s], ``sin(w t)`` and
+        ``cos(w t)`` (n,).
+    """
+    w = 2 * np.pi / float(period)
+    t = np.arange(0.0, (cycles + 1) * float(period) + dt / 2, dt)
+    ramp = np.where(t < period, 0.5 * (1 - np.cos(np.pi * t / period)), 1.0)
+    dramp = np.where(
+        t < period,
+        0.5 * np.pi / period * np.sin(np.pi * t / period),
+        0.0,
+    )
+    s, c = np.sin(w * t), np.cos(w * t)
+    q = np.tile(np.asarray(q0, float), (t.size, 1))
+    v = np.zeros((t.size, 3))
+    q[:, j] += amp * ramp * s
+    v[:, j] = amp * (ramp * w * c + dramp * s)
+    return t, q, v, s, c
 
 
 def _run_moordyn(moordyn, inp, fair, q, v, t, dt):

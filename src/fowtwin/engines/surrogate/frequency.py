@@ -213,7 +213,7 @@ def line_damping_in_waves(m, covariance):
     line, which in waves is dominated by the wave-frequency fairlead motion. With
     ``s`` the rms fairlead velocity (:func:`fowtwin.model.mooring.fairlead_velocity_rms`),
     ``s_c`` that of the calm identification's own forcing and ``s_ref`` that of the
-    in-wave identification (both MoorDyn, :func:`fowtwin.model.build.line_dynamics`)::
+    in-wave identification (both MoorDyn, :func:`fowtwin.model.lines.line_dynamics`)::
 
         B_lines(s) = B_calm + dB_ref * (sqrt(s^2 + s_c^2) - s_c) / (sqrt(s_ref^2 + s_c^2) - s_c)
 
