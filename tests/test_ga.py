@@ -110,10 +110,12 @@ def test_resume_from_checkpoints_is_bit_identical(tmp_path):
     assert _sha(tmp_path / "gen007.nc") == _sha(tmp_path / "full.nc")
 
 
-def test_run_checkpoint_step_chain_is_independent_of_gens_per_step(tmp_path):
-    def factory(inputs, *, shift):
-        return lambda x: shifted_sphere(x - shift)
+def _shifted_factory(inputs, *, shift):
+    """Evaluator factory of the step tests: the shifted sphere moved by ``shift``."""
+    return lambda x: shifted_sphere(x - shift)
 
+
+def test_run_checkpoint_step_chain_is_independent_of_gens_per_step(tmp_path):
     spec = {
         "genes": {"x": [-5, 5], "y": [-5, 5], "z": [100, 3600]},
         "population": 8,
@@ -129,7 +131,7 @@ def test_run_checkpoint_step_chain_is_independent_of_gens_per_step(tmp_path):
             ga.run_checkpoint_step(
                 problem=problem,
                 name="chain",
-                evaluator=factory,
+                evaluator=_shifted_factory,
                 evaluator_options={"shift": 0.1},
                 generation=g,
                 checkpoint=None
@@ -144,10 +146,6 @@ def test_run_checkpoint_step_chain_is_independent_of_gens_per_step(tmp_path):
 def test_one_job_chain_writes_the_step_chains_files(tmp_path):
     """run_chain (one job) = the chain of run_checkpoint_step jobs + write_best, byte for
     byte, and it refuses a chain that does not span the problem."""
-
-    def factory(inputs, *, shift):
-        return lambda x: shifted_sphere(x - shift)
-
     spec = {
         "genes": {"x": [-5, 5], "y": [-5, 5], "z": [100, 3600]},
         "population": 8,
@@ -155,7 +153,11 @@ def test_one_job_chain_writes_the_step_chains_files(tmp_path):
         "seed": 4,
         "gens_per_step": 2,
     }
-    kw = {"name": "c", "evaluator": factory, "evaluator_options": {"shift": 0.2}}
+    kw = {
+        "name": "c",
+        "evaluator": _shifted_factory,
+        "evaluator_options": {"shift": 0.2},
+    }
     chain = fw.chain_generations(5, 2)
     for g in chain:
         prev = fw.previous_generation(g, 2)

@@ -8,10 +8,10 @@ simulation engine it runs); the steps add it to the attributes of the files they
 ``best.nc`` inherits them from the last checkpoint.
 
 batch mode: :func:`run_checkpoint_step` advances ``gens_per_step`` generations per job, or
-:func:`run_chain` runs a problem's whole chain in one job (its checkpoints and ``best.nc``, the
-same files as the chain of step jobs). scatter mode: per generation :func:`run_ask_step` proposes the children,
-:func:`run_individual_step` evaluates one child per job and :func:`run_tell_step` gathers
-them. :func:`run_step` is the checkpoint job of either mode.
+:func:`run_chain` runs a problem's whole chain in one job (its checkpoints and ``best.nc``,
+the same files as the chain of step jobs). scatter mode: per generation :func:`run_ask_step`
+proposes the children, :func:`run_individual_step` evaluates one child per job and
+:func:`run_tell_step` gathers them. :func:`run_step` is the checkpoint job of either mode.
 
 References
 ----------

@@ -88,6 +88,7 @@ def write_schedules(
         )
         write_dataset(sched, sched_path, provenance=prov)
         name = f"{controller}_{test}"
+        # the case from the schedule as written (what a rerun of the runs stage would read)
         case = run_case(train_ds, read_dataset(sched_path), name=name, **run)
         write_dataset(case_to_dataset(case), case_path, provenance=prov)
         names.append(name)
