@@ -131,3 +131,29 @@ def test_write_table(tmp_path):
         3533.4, rel=1e-3
     )
     assert "| scheme | P1 |" in (tmp_path / "t.md").read_text()
+
+
+def test_yaml_text_builds_what_pyyaml_builds():
+    """The libyaml parser gives the same values as ``yaml.safe_load`` on every YAML file of
+    the package and the repository's configs, and names the line of a broken document."""
+    import glob
+    from importlib.resources import files
+
+    import yaml
+
+    from fowtwin import yaml_text
+
+    package = files("fowtwin")
+    paths = [package / "variables.yaml", package / "schema.yaml"]
+    paths += [
+        package / "openfast_templates" / n for n in ("common.yaml", "simplified.yaml")
+    ]
+    paths += sorted(glob.glob(str(io.Path(__file__).parents[1] / "config" / "*.yaml")))
+    assert len(paths) > 5
+    for p in paths:
+        text = io.Path(p).read_text(encoding="utf-8")
+        assert yaml_text.safe_load(text) == yaml.safe_load(text), p
+    with pytest.raises(yaml_text.YAMLError, match="line 2"):
+        yaml_text.safe_load("a: [1, 2\nb: 3\n")
+    with pytest.raises(yaml_text.YAMLError):  # a safe loader builds no Python objects
+        yaml_text.safe_load("!!python/object/apply:os.system ['true']")

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import yaml
 
-from fowtwin import sweeps
+from fowtwin import sweeps, yaml_text
 from fowtwin.errors import ConfigError
 
 
@@ -63,7 +63,7 @@ def _extend_with_default(validator_class):
 
 
 def _copy(value):
-    return yaml.safe_load(yaml.safe_dump(value))
+    return yaml_text.safe_load(yaml.safe_dump(value))
 
 
 _Validator = _extend_with_default(jsonschema.Draft202012Validator)
@@ -368,7 +368,7 @@ def _check_sweeps(config):
             continue
         for values in table.to_dict("records"):
             if schema is None:  # read once: the schema file is large
-                schema = yaml.safe_load(DEFAULT_SCHEMA.read_text(encoding="utf-8"))
+                schema = yaml_text.safe_load(DEFAULT_SCHEMA.read_text(encoding="utf-8"))
             point = sweeps.point_config(config, spec, values)
             messages = _schema_errors(point, schema)
             if not messages:
@@ -494,7 +494,7 @@ def validate_config(config, schema_path=None):
         Listing every problem found, each naming the key, the value and what is allowed.
     """
     schema_path = Path(schema_path or DEFAULT_SCHEMA)
-    schema = yaml.safe_load(schema_path.read_text(encoding="utf-8"))
+    schema = yaml_text.safe_load(schema_path.read_text(encoding="utf-8"))
     messages = _schema_errors(config, schema)
     if not messages:  # cross-field checks assume the schema's shapes
         for check in CHECKS:
@@ -527,7 +527,7 @@ def load_config(*paths, schema_path=None):
     config = {}
     for p in paths:
         try:
-            data = yaml.safe_load(Path(p).read_text(encoding="utf-8")) or {}
+            data = yaml_text.safe_load(Path(p).read_text(encoding="utf-8")) or {}
         except yaml.YAMLError as err:
             raise ConfigError(f"{p}: not valid YAML: {err}") from err
         _deep_update(config, data)

@@ -38,7 +38,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-from fowtwin import __version__
+from fowtwin import __version__, yaml_text
 from fowtwin.errors import DatasetError
 
 __all__ = [
@@ -59,7 +59,7 @@ __all__ = [
 @cache
 def _registry():
     text = files("fowtwin").joinpath("variables.yaml").read_text(encoding="utf-8")
-    entries = yaml.safe_load(text)
+    entries = yaml_text.safe_load(text)
     return MappingProxyType({k: MappingProxyType(dict(v)) for k, v in entries.items()})
 
 

@@ -46,8 +46,7 @@ import os
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-import yaml
-
+from fowtwin import yaml_text
 from fowtwin.deck import (
     base_deck_dir,
     read_stc_positions,
@@ -271,7 +270,7 @@ def _template(templates_dir, name):
     path = _templates_dir(templates_dir) / name
     if not path.is_file():
         raise DeckError(f"OpenFAST template {str(path)!r} is missing")
-    data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
+    data = yaml_text.safe_load(path.read_text(encoding="utf-8")) or {}
     if not isinstance(data, dict):
         raise DeckError(f"{path}: must map module names to {{key: value}} overrides")
     return data
