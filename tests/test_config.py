@@ -162,18 +162,44 @@ def test_lookup_batch_mode_with_openfast_is_rejected(base_config):
 
 
 def test_lookup_scatter_mode_with_openfast_passes_the_mode_check(base_config):
-    from fowtwin.config import _check_lookup_mode
+    from fowtwin.config import _check_batch_only
 
     base_config["engine"]["name"] = "openfast"
     base_config["lookup"]["ga"]["mode"] = "scatter"
-    assert not list(_check_lookup_mode(base_config))
+    base_config["runs"]["jobs"] = "case"
+    assert not list(_check_batch_only(base_config))
     base_config["lookup"]["ga"]["mode"] = "batch"
     base_config["engine"]["name"] = "surrogate"
-    assert not list(_check_lookup_mode(base_config))
+    assert not list(_check_batch_only(base_config))
+    base_config["engine"]["name"] = "auto"  # resolved (and checked) by the workflow
+    assert not list(_check_batch_only(base_config))
+
+
+def test_every_batch_only_setting_is_named_with_its_alternative(base_config):
+    """One message per setting a one-case-per-job engine cannot honour, each naming the
+    key, the bad value and the value to set instead."""
+    from fowtwin.config import _check_batch_only
+    from fowtwin.workflow import BATCH_ONLY, batch_only_problem
+
+    base_config["engine"]["name"] = "openfast"
+    base_config["lookup"]["ga"]["mode"] = "batch"
+    base_config["runs"]["jobs"] = "test"
+    messages = list(_check_batch_only(base_config))
+    assert len(messages) == len(BATCH_ONLY) == 2
+    for msg, (key, (value, _, other, _)) in zip(
+        messages, BATCH_ONLY.items(), strict=True
+    ):
+        assert msg.startswith(f"config key '{key}': bad value '{value}'")
+        assert f"set {key}: '{other}'" in msg
+    # auto resolved to OpenFAST: the same message, saying where the engine came from
+    base_config["engine"]["name"] = "auto"
+    msg = batch_only_problem(base_config, "runs.jobs", "openfast")
+    assert "'openfast' engine (engine.name: auto)" in msg
+    assert batch_only_problem(base_config, "runs.jobs", "surrogate") is None
 
 
 def test_runs_in_one_job_per_test_need_a_batch_engine(base_config):
-    from fowtwin.config import _check_runs_jobs
+    from fowtwin.config import _check_batch_only
     from fowtwin.workflow import runs_per_test, simulated_case_pattern
 
     base_config["engine"]["name"] = "openfast"
@@ -182,7 +208,7 @@ def test_runs_in_one_job_per_test_need_a_batch_engine(base_config):
     with pytest.raises(ConfigError, match="runs.jobs.*'test'.*'case'"):
         validate_config(base_config)
     base_config["runs"]["jobs"] = "case"
-    assert not list(_check_runs_jobs(base_config))
+    assert not list(_check_batch_only(base_config))
     assert runs_per_test(base_config, "openfast") is False
     base_config["runs"]["jobs"] = "test"
     assert runs_per_test(base_config, "surrogate") is True

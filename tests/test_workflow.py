@@ -101,7 +101,8 @@ def test_lookup_batch_on_a_resolved_openfast_is_an_error(config):
     # engine.name: auto resolving to OpenFAST must not silently switch to scatter
     config["engine"]["name"] = "auto"
     with pytest.raises(
-        ConfigError, match="lookup.ga.mode.*set lookup.ga.mode: scatter"
+        ConfigError,
+        match="lookup.ga.mode.*engine.name: auto.*set lookup.ga.mode: 'scatter'",
     ):
         fw.lookup_problem(config, "SS2", engine="openfast")
 

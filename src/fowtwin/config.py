@@ -381,40 +381,25 @@ def _check_sweeps(config):
                 )
 
 
-def _check_lookup_mode(config):
-    """lookup.ga.mode: batch needs an engine that evaluates a population in one call."""
-    from fowtwin.workflow.problems import BATCH_ENGINES
+def _check_batch_only(config):
+    """Settings only a batch engine can honour (lookup.ga.mode: batch, runs.jobs: test).
+
+    Checked here for an ``engine.name`` given in the config; ``auto`` is checked by the
+    workflow once resolved (both through
+    :func:`fowtwin.workflow.engines.batch_only_problem`).
+    """
+    from fowtwin.workflow.engines import BATCH_ONLY, batch_only_problem
 
     name = config.get("engine", {}).get("name", "surrogate")
-    mode = config.get("lookup", {}).get("ga", {}).get("mode", "batch")
-    if mode == "batch" and name not in (*BATCH_ENGINES, "auto"):
-        yield (
-            f"config key 'lookup.ga.mode': bad value 'batch': engine.name {name!r} runs one "
-            f"case per individual, so the lookup GA cannot evaluate a population in one "
-            f"call; allowed with {name!r}: 'scatter' (one job per individual), or set "
-            f"engine.name to one of {list(BATCH_ENGINES)}"
-        )
+    if name == "auto":
+        return
+    for key in BATCH_ONLY:
+        problem = batch_only_problem(config, key, name)
+        if problem:
+            yield problem
 
 
-def _check_runs_jobs(config):
-    """runs.jobs: test (a test's runs in one job) is meant for an engine of cheap runs."""
-    from fowtwin.workflow.problems import BATCH_ENGINES
-
-    name = config.get("engine", {}).get("name", "surrogate")
-    if config.get("runs", {}).get("jobs", "case") == "test" and name not in (
-        *BATCH_ENGINES,
-        "auto",
-    ):
-        yield (
-            f"config key 'runs.jobs': bad value 'test': with engine.name {name!r} every "
-            f"controller of a test would run one after another in one job; allowed with "
-            f"{name!r}: 'case' (one job per run, parallel under SLURM), or set engine.name "
-            f"to one of {list(BATCH_ENGINES)}"
-        )
-
-
-CHECKS.append(_check_lookup_mode)
-CHECKS.append(_check_runs_jobs)
+CHECKS.append(_check_batch_only)
 CHECKS.append(_check_sweeps)
 
 

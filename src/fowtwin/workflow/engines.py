@@ -13,7 +13,10 @@ import re
 from collections.abc import Mapping
 
 __all__ = [
+    "BATCH_ENGINES",
+    "BATCH_ONLY",
     "ENGINE_INPUTS",
+    "batch_only_problem",
     "OPENFAST_WORK_DIR",
     "engine_inputs",
     "engine_settings",
@@ -25,6 +28,27 @@ __all__ = [
     "stroke_limit",
     "surrogate_engine_attrs",
 ]
+
+#: Engines whose runs are cheap enough to chain in one process: a GA population evaluated in
+#: one call, a test's runs in one job.
+BATCH_ENGINES = ("surrogate",)
+
+#: The settings only a batch engine can honour: config key -> (that value, what it makes
+#: one job do, the value every engine allows, what that does).
+BATCH_ONLY = {
+    "lookup.ga.mode": (
+        "batch",
+        "evaluate a lookup GA's whole population in one call",
+        "scatter",
+        "one job per individual",
+    ),
+    "runs.jobs": (
+        "test",
+        "run every controller of a test one after another in one job",
+        "case",
+        "one job per run, parallel under SLURM",
+    ),
+}
 
 #: Folder of the OpenFAST case folders of the runs (finished ones are reused).
 OPENFAST_WORK_DIR = "results/runs/openfast"
@@ -124,27 +148,58 @@ _RETRIES = {
 }
 
 
+def batch_only_problem(config: Mapping, key: str, engine: str):
+    """Why ``engine`` cannot honour the :data:`BATCH_ONLY` setting ``key`` of ``config``.
+
+    The one statement of the rule, used by the config check (``engine.name`` given) and by
+    the workflow once ``engine.name: auto`` is resolved.
+
+    Parameters
+    ----------
+    config : Mapping
+        The config (schema defaults filled in or not).
+    key : str
+        A key of :data:`BATCH_ONLY`.
+    engine : str
+        The engine the runs go to.
+
+    Returns
+    -------
+    str or None
+        The message (naming the key, the value, the engine and what to set instead), or
+        ``None`` when the setting is fine.
+    """
+    value, does, other, other_does = BATCH_ONLY[key]
+    node = config
+    for part in key.split("."):
+        node = node.get(part, {}) if isinstance(node, Mapping) else {}
+    if node != value or engine in BATCH_ENGINES:
+        return None
+    name = config.get("engine", {}).get("name", engine)
+    via = "" if name == engine else f" (engine.name: {name})"
+    return (
+        f"config key {key!r}: bad value {value!r}: the {engine!r} engine{via} runs one case "
+        f"per job, so it cannot {does}; set {key}: {other!r} ({other_does}), or "
+        f"engine.name to one of {list(BATCH_ENGINES)}"
+    )
+
+
 def runs_per_test(config: Mapping, engine: str):
     """Whether the study's runs of one test are one job (``runs.jobs: test``). (bool)
 
     Raises
     ------
     fowtwin.errors.ConfigError
-        For ``runs.jobs: test`` on an engine outside ``BATCH_ENGINES`` (the config check
-        rejects ``engine.name: openfast``; this catches ``auto`` resolving to OpenFAST).
+        For ``runs.jobs: test`` on an engine outside :data:`BATCH_ENGINES`
+        (:func:`batch_only_problem`; the config check catches ``engine.name: openfast``, this
+        ``auto`` resolving to OpenFAST).
     """
     from fowtwin.errors import ConfigError
-    from fowtwin.workflow.problems import BATCH_ENGINES
 
-    if config["runs"].get("jobs", "case") != "test":
-        return False
-    if engine not in BATCH_ENGINES:
-        raise ConfigError(
-            f"config key 'runs.jobs': bad value 'test': the {engine!r} engine (engine.name: "
-            f"{config['engine']['name']}) would run every controller of a test one after "
-            f"another in one job; set runs.jobs: case, or an engine of {list(BATCH_ENGINES)}"
-        )
-    return True
+    problem = batch_only_problem(config, "runs.jobs", engine)
+    if problem:
+        raise ConfigError(problem)
+    return config["runs"].get("jobs", "case") == "test"
 
 
 def simulate_cases(cases, runs, *, engine, settings, files, provenance=None):

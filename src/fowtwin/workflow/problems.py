@@ -15,6 +15,7 @@ from fowtwin.errors import ConfigError
 from fowtwin.ga.problem import failure_policy, problem_settings
 from fowtwin.workflow.config_values import provenance, scheme_specs, tests
 from fowtwin.workflow.engines import (
+    batch_only_problem,
     engine_inputs,
     engine_settings,
     resolved_engine,
@@ -23,7 +24,6 @@ from fowtwin.workflow.engines import (
 from fowtwin.workflow.ga import GAProblemSpec, chain_generations, checkpoint_path
 
 __all__ = [
-    "BATCH_ENGINES",
     "detection_problem",
     "ga_problems",
     "calibration_inputs",
@@ -47,8 +47,6 @@ def calibration_inputs(config):
 
 #: Engines that evaluate a whole GA population in one call (``mode: batch``); any other
 #: engine needs ``mode: scatter`` (one job per individual).
-BATCH_ENGINES = ("surrogate",)
-
 #: Config keys of the lookup GA (besides the engine's settings).
 _LOOKUP_KEYS = (
     "lookup.seed",
@@ -143,8 +141,9 @@ def lookup_problem(config: Mapping, sea_state: str, *, engine: str):
     """The GA finding ζ of one sea-state block on ``engine``.
 
     ``lookup.ga.mode`` says how the population is evaluated; ``batch`` needs an engine of
-    :data:`BATCH_ENGINES` (the config check rejects ``batch`` with ``engine.name:
-    openfast``; this catches ``auto`` resolving to OpenFAST).
+    :data:`~fowtwin.workflow.engines.BATCH_ENGINES`
+    (:func:`~fowtwin.workflow.engines.batch_only_problem`; the config check catches
+    ``engine.name: openfast``, this ``auto`` resolving to OpenFAST).
 
     Returns
     -------
@@ -158,12 +157,9 @@ def lookup_problem(config: Mapping, sea_state: str, *, engine: str):
     """
     lk = config["lookup"]
     mode = lk["ga"].get("mode", "batch")
-    if mode == "batch" and engine not in BATCH_ENGINES:
-        raise ConfigError(
-            f"config key 'lookup.ga.mode': bad value 'batch': the {engine!r} engine "
-            f"(engine.name: {config['engine']['name']}) runs one case per individual; "
-            f"set lookup.ga.mode: scatter, or an engine of {list(BATCH_ENGINES)}"
-        )
+    problem = batch_only_problem(config, "lookup.ga.mode", engine)
+    if problem:
+        raise ConfigError(problem)
     lo, hi = lk["zeta_bounds"]
     genes = {"zeta": {"low": float(lo), "high": float(hi), "units": "1"}}
     settings = engine_settings(config, engine)
