@@ -16,8 +16,8 @@ __all__ = [
     "BATCH_ENGINES",
     "BATCH_ONLY",
     "ENGINE_INPUTS",
-    "batch_only_problem",
     "OPENFAST_WORK_DIR",
+    "batch_only_problem",
     "engine_inputs",
     "engine_settings",
     "resolved_engine",
@@ -157,7 +157,7 @@ def batch_only_problem(config: Mapping, key: str, engine: str):
     Parameters
     ----------
     config : Mapping
-        The config (schema defaults filled in or not).
+        The config, schema defaults filled in (a missing key is not checked).
     key : str
         A key of :data:`BATCH_ONLY`.
     engine : str
