@@ -14,10 +14,18 @@ source the benchmark reports, as medians over ``--repeat`` runs interleaved roun
   classes) and then the top-level imports of one script, measured with
   ``python -X importtime`` (sum of the top-level modules' cumulative import times, one
   thread) and as wall and CPU time of the whole process; the preamble alone and the median
-  over the scripts are printed, and ``--per-script`` lists every script.
+  over the scripts are printed, and ``--per-script`` lists every script;
+* with ``--per-rule``, where the CPU goes: every Python process of the study records its own
+  CPU time and rule (``benchmarks/_jobcpu/sitecustomize.py``), and per rule the benchmark
+  prints the jobs' CPU, their start-up (each job's script's measured start-up CPU, above) and
+  the difference, the computation; their totals, Snakemake's own CPU, and the computation
+  divided by the cores: the wall time the study could not go below even with no start-up and
+  no Snakemake at all. A script's start-up is its top-level imports; what a job imports
+  later (``simulate_test.py`` and ``validation_compare.py`` import lazily) counts as
+  computation, so the floor is an upper estimate by a few seconds.
 
 Run:  python benchmarks/bench_study.py --source /path/to/before --source . [--repeat 3]
-      [--imports-only] [--configfile extra.yaml]      (not part of CI)
+      [--imports-only] [--per-script] [--per-rule] [--configfile extra.yaml]   (not in CI)
 
 The study-speed target (issue #13: the real config in <= 60 s wall on 2 cores), before vs the
 working tree, on a quiet machine (CPU time is the fairer measure on a loaded one):
@@ -28,6 +36,7 @@ working tree, on a quiet machine (CPU time is the fairer measure on a loaded one
 
 import argparse
 import ast
+import json
 import os
 import re
 import resource
@@ -41,6 +50,9 @@ from pathlib import Path
 from fowtwin.workflow.run import run_snakemake
 
 REPO = Path(__file__).resolve().parents[1]
+
+#: The sitecustomize that records every process's CPU for ``--per-rule``.
+JOBCPU = Path(__file__).resolve().parent / "_jobcpu"
 
 #: What Snakemake's Python-script preamble imports before the script's first line
 #: (snakemake/script/__init__.py, PythonScript.generate_preamble; pickle.loads of the job's
@@ -62,22 +74,31 @@ def _children_cpu():
     return ru.ru_utime + ru.ru_stime
 
 
-def study_run(source, *, cores, extra, check_rerun):
+def study_run(source, *, cores, extra, check_rerun, per_rule=False):
     """One whole-study run of ``source`` in a fresh work dir.
 
     Returns
     -------
     dict
         ``wall`` [s], ``cpu`` [s] (all child processes), ``jobs`` and, when asked,
-        ``nothing_to_do`` for a dry run right after.
+        ``nothing_to_do`` for a dry run right after and (``per_rule``) ``processes``: one
+        ``{script, rule, cpu}`` per Python process of the run (see :data:`JOBCPU`).
     """
     with tempfile.TemporaryDirectory(prefix="bench_study_") as wd:
         args = ["--cores", str(cores), "-q", "progress", *extra]
+        env = _env(source)
+        record = Path(wd) / ".bench_jobs.jsonl"
+        if per_rule:
+            env["PYTHONPATH"] = f"{JOBCPU}{os.pathsep}{env['PYTHONPATH']}"
+            env["FOWTWIN_BENCH_JOBS"] = str(record)
         cpu0, t0 = _children_cpu(), time.perf_counter()
         proc = run_snakemake(
-            wd, *args, snakefile=source / "Snakefile", env=_env(source), timeout=None
+            wd, *args, snakefile=source / "Snakefile", env=env, timeout=None
         )
         out = {"wall": time.perf_counter() - t0, "cpu": _children_cpu() - cpu0}
+        if per_rule:
+            lines = record.read_text(encoding="utf-8").splitlines()
+            out["processes"] = [json.loads(line) for line in lines]
         # one "rule NAME:" / "localrule NAME:" / "checkpoint NAME:" header per started job
         started = r"^(?:local)?(?:rule|checkpoint) \S+:$"
         out["jobs"] = len(re.findall(started, proc.stdout + proc.stderr, re.M))
@@ -125,6 +146,34 @@ def import_cost(source, code):
     return {"importtime": total_us / 1e6, "wall": wall, "cpu": cpu}
 
 
+def rule_breakdown(processes, startup):
+    """Where a study's CPU went, per rule: jobs' CPU, their start-up and the computation.
+
+    Parameters
+    ----------
+    processes : list of dict
+        ``{script, rule, cpu}`` per Python process (:func:`study_run` with ``per_rule``).
+    startup : dict
+        Script file name -> start-up CPU of one job of it [s] (:func:`import_cost`).
+
+    Returns
+    -------
+    tuple
+        ``({rule: (jobs, cpu, start-up)}, snakemake_cpu)`` [s]; processes that are neither a
+        job nor Snakemake (none in a plain run) count as Snakemake's.
+    """
+    rules, snakemake = {}, 0.0
+    for p in processes:
+        if p["rule"] is None:
+            snakemake += p["cpu"]
+            continue
+        # Snakemake runs a job's script as .snakemake/scripts/tmpXXXXXXXX.<script>.py
+        script = p["script"].split(".", 1)[-1]
+        jobs, cpu, start = rules.get(p["rule"], (0, 0.0, 0.0))
+        rules[p["rule"]] = (jobs + 1, cpu + p["cpu"], start + startup.get(script, 0.0))
+    return rules, snakemake
+
+
 def _median(rows, key):
     values = [r[key] for r in rows if r.get(key) is not None]
     return statistics.median(values) if values else float("nan")
@@ -147,6 +196,11 @@ def main():
     ap.add_argument(
         "--per-script", action="store_true", help="print every script's import cost"
     )
+    ap.add_argument(
+        "--per-rule",
+        action="store_true",
+        help="record every job's CPU and print, per rule, its start-up and computation",
+    )
     args = ap.parse_args()
     sources = [s.resolve() for s in (args.source or [REPO])]
     extra = ["--configfile", *args.configfile] if args.configfile else []
@@ -166,7 +220,13 @@ def main():
             continue
         for s in sources:
             runs[s].append(
-                study_run(s, cores=args.cores, extra=extra, check_rerun=rnd == 0)
+                study_run(
+                    s,
+                    cores=args.cores,
+                    extra=extra,
+                    check_rerun=rnd == 0,
+                    per_rule=args.per_rule,
+                )
             )
             r = runs[s][-1]
             print(
@@ -215,6 +275,33 @@ def main():
                     else "WOULD RERUN JOBS"
                 )
             )
+        if runs[s] and args.per_rule:
+            _print_breakdown(runs[s], {n: m["cpu"] for n, m in med.items()}, args.cores)
+
+
+def _print_breakdown(runs, startup, cores):
+    """The per-rule table of the median round (by the computation's total)."""
+    rounds = [rule_breakdown(r["processes"], startup) for r in runs]
+    totals = [sum(c - st for _, c, st in rules.values()) for rules, _ in rounds]
+    rules, snakemake = rounds[totals.index(statistics.median_low(totals))]
+    print(
+        "  per rule (the median round): jobs, CPU, start-up, computation = CPU - start-up"
+    )
+    for name, (jobs, cpu, start) in sorted(rules.items(), key=lambda kv: -kv[1][1]):
+        print(
+            f"    {name:40s} {jobs:3d} {cpu:7.1f} s {start:6.1f} s {cpu - start:7.1f} s"
+        )
+    cpu = sum(c for _, c, _ in rules.values())
+    start = sum(st for _, _, st in rules.values())
+    jobs = sum(j for j, _, _ in rules.values())
+    print(
+        f"    {'all jobs':40s} {jobs:3d} {cpu:7.1f} s {start:6.1f} s {cpu - start:7.1f} s"
+    )
+    print(f"    Snakemake itself: {snakemake:.1f} s CPU")
+    print(
+        f"  computation / {cores} cores: {(cpu - start) / cores:.1f} s, the wall time "
+        "with no start-up and no Snakemake"
+    )
 
 
 if __name__ == "__main__":
