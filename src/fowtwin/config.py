@@ -8,6 +8,7 @@ workflow can rely on every key being present.
 
 from __future__ import annotations
 
+import copy
 import math
 import sys
 from collections.abc import Callable, Mapping
@@ -56,14 +57,10 @@ def _extend_with_default(validator_class):
         if isinstance(instance, dict):
             for prop, sub in properties.items():
                 if isinstance(sub, dict) and "default" in sub and prop not in instance:
-                    instance[prop] = _copy(sub["default"])
+                    instance[prop] = copy.deepcopy(sub["default"])
         yield from validate_properties(validator, properties, instance, schema)
 
     return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
-
-
-def _copy(value):
-    return yaml_text.safe_load(yaml.safe_dump(value))
 
 
 _Validator = _extend_with_default(jsonschema.Draft202012Validator)
